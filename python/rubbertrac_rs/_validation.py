@@ -1,0 +1,83 @@
+"""Argument checks shared by the Python API.
+
+Everything here raises the exceptions of :mod:`rubbertrac_rs._core` (all ``ValueError``
+subclasses) with a message that names the argument and its value, before any work is done.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+
+__all__ = ["as_float_array", "as_profiles", "positive", "finite", "positive_int"]
+
+
+def as_float_array(name: str, value: Any, *, ndim: tuple[int, ...] | None = None) -> NDArray[np.float64]:
+    """``value`` as a C-contiguous float64 array, converted at most once.
+
+    A C-contiguous float64 array is returned as is (no copy), so the Rust core borrows the
+    caller's memory. Other real dtypes and layouts are converted once; complex, object, string
+    and boolean data are refused.
+    """
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "fiu":
+        raise InvalidDataError(f"{name}: expected real numbers, got an array of dtype {arr.dtype}")
+    if ndim is not None and arr.ndim not in ndim:
+        want = " or ".join(f"{d}-D" for d in ndim)
+        raise InvalidDataError(f"{name}: expected a {want} array, got shape {arr.shape}")
+    if arr.size == 0:
+        raise InvalidDataError(f"{name}: empty array of shape {arr.shape}")
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+def as_profiles(name: str, z: Any) -> NDArray[np.float64]:
+    """A profile (1-D) or a scan whose rows are profiles (2-D), NaN for dropouts.
+
+    Refuses empty arrays, ±inf (dropouts must be NaN) and all-NaN input.
+    """
+    arr = as_float_array(name, z, ndim=(1, 2))
+    finite = np.isfinite(arr)
+    if not finite.all():
+        if np.isinf(arr).any():
+            i = np.unravel_index(int(np.argmax(np.isinf(arr))), arr.shape)
+            raise InvalidDataError(
+                f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)}; "
+                "dropouts must be NaN, not infinite"
+            )
+        if not finite.any():
+            raise InvalidDataError(f"{name}: all {arr.size} heights are NaN (dropouts)")
+    return arr
+
+
+def finite(name: str, value: Any) -> float:
+    """``value`` as a finite float."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real | np.number):
+        raise InvalidParameterError(f"{name} must be a real number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise InvalidParameterError(f"{name} must be finite, got {v}")
+    return v
+
+
+def positive(name: str, value: Any) -> float:
+    """``value`` as a finite float > 0."""
+    v = finite(name, value)
+    if v <= 0:
+        raise InvalidParameterError(f"{name} must be > 0, got {v}")
+    return v
+
+
+def positive_int(name: str, value: Any, *, minimum: int = 1) -> int:
+    """``value`` as an int ≥ ``minimum``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise InvalidParameterError(f"{name} must be an integer, got {value!r}")
+    v = int(value)
+    if v < minimum:
+        raise InvalidParameterError(f"{name} must be >= {minimum}, got {v}")
+    return v

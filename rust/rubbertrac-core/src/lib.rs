@@ -1,0 +1,22 @@
+//! # rubbertrac-core
+//!
+//! The numerics of rubbertrac_rs, a Python library for rubber friction on rough roads after
+//! G. Heinrich & M. Klüppel, "Rubber friction, tread deformation and tire traction",
+//! Wear 265 (2008) 1052–1060. This crate has no Python dependency: every kernel takes slices,
+//! returns [`Result`], and runs on the crate's own rayon pool (see [`parallel`]).
+//!
+//! Modules follow the physics, with the same names in every layer of the project:
+//!
+//! * [`surface`] — profiles and scans of a road track: height-difference correlation (Eq. 7),
+//!   power spectrum (Eq. 9), self-affine fits (Eqs. 8–9), height and summit distributions,
+//!   preprocessing and synthesis.
+//!
+//! All quantities are SI (metres, pascals, seconds).
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod parallel;
+pub mod surface;
+pub mod tolerances;
+
+pub use error::{Error, Result};

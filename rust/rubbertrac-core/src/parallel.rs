@@ -1,0 +1,86 @@
+//! The crate's thread pool.
+//!
+//! Kernels run inside [`install`], on a rayon pool owned by this crate rather than rayon's global
+//! pool, so that the thread count can be changed at any time ([`set_num_threads`]) — rayon's
+//! global pool can be configured only once per process. The default is the environment variable
+//! `RUBBERTRAC_NUM_THREADS`, else `RAYON_NUM_THREADS`, else the number of logical CPUs.
+
+use std::sync::{Arc, RwLock};
+
+use crate::error::{Error, Result};
+
+static POOL: RwLock<Option<Arc<rayon::ThreadPool>>> = RwLock::new(None);
+
+fn default_threads() -> usize {
+    for var in ["RUBBERTRAC_NUM_THREADS", "RAYON_NUM_THREADS"] {
+        if let Some(n) = std::env::var(var).ok().and_then(|s| s.trim().parse::<usize>().ok()) {
+            if n > 0 {
+                return n;
+            }
+        }
+    }
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+}
+
+fn build(n: usize) -> Result<Arc<rayon::ThreadPool>> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .thread_name(|i| format!("rubbertrac-{i}"))
+        .build()
+        .map(Arc::new)
+        .map_err(|e| Error::parameter("num_threads", n, "a thread count the OS can start").with_reason(e))
+}
+
+impl Error {
+    fn with_reason(self, e: rayon::ThreadPoolBuildError) -> Self {
+        match self {
+            Error::InvalidParameter { name, value, expected } => {
+                Error::InvalidParameter { name, value: format!("{value} ({e})"), expected }
+            }
+            other => other,
+        }
+    }
+}
+
+fn pool() -> Arc<rayon::ThreadPool> {
+    if let Ok(guard) = POOL.read() {
+        if let Some(p) = guard.as_ref() {
+            return Arc::clone(p);
+        }
+    }
+    let mut guard = POOL.write().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(p) = guard.as_ref() {
+        return Arc::clone(p);
+    }
+    // A pool of the default size; if the OS refuses threads, fall back to one thread, which
+    // cannot fail in practice (rayon then runs on the calling thread plus one worker).
+    let p = build(default_threads())
+        .or_else(|_| build(1))
+        .unwrap_or_else(|e| panic!("cannot start a single worker thread: {e}")); // ok: OS failure, not user input
+    *guard = Some(Arc::clone(&p));
+    p
+}
+
+/// Sets the number of worker threads for all later kernels; `0` restores the default.
+///
+/// Kernels already running keep the pool they started on.
+pub fn set_num_threads(n: usize) -> Result<()> {
+    let n = if n == 0 { default_threads() } else { n };
+    if n > 4096 {
+        return Err(Error::parameter("num_threads", n, "between 0 and 4096"));
+    }
+    let p = build(n)?;
+    let mut guard = POOL.write().unwrap_or_else(|poisoned| poisoned.into_inner());
+    *guard = Some(p);
+    Ok(())
+}
+
+/// The number of worker threads kernels run on.
+pub fn num_threads() -> usize {
+    pool().current_num_threads()
+}
+
+/// Runs `f` on the crate's pool; rayon calls inside `f` use that pool.
+pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    pool().install(f)
+}

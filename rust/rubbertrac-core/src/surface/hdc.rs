@@ -1,0 +1,393 @@
+//! Height-difference correlation, Eq. 7 of the paper:
+//!
+//! ```text
+//! C_z(k·dx) = Σ_i (z_{i+k} − z_i)² / N_k
+//! ```
+//!
+//! over the N_k pairs whose two ends are finite (NaN marks a dropout). For a scan the sums and
+//! the counts of all rows are pooled before the division.
+//!
+//! # All lags in O(N log N)
+//!
+//! With the mask m_i (1 where z_i is finite, else 0), z⁰_i = m_i (z_i − z̄) and q_i = (z⁰_i)²,
+//!
+//! ```text
+//! Σ_i m_i m_{i+k} (z_{i+k} − z_i)² = Σ_i m_i q_{i+k} + Σ_i q_i m_{i+k} − 2 Σ_i z⁰_i z⁰_{i+k}
+//! N_k                              = Σ_i m_i m_{i+k}
+//! ```
+//!
+//! are correlations. With zero padding to a length L ≥ N + k_max (chosen 7-smooth, see
+//! [`super::smooth_length`]) their spectra are 2 Re(M̄ Q) − 2 |Z|² and |M|², so three forward and
+//! two inverse real FFTs give every lag exactly (to rounding). A profile without dropouts needs
+//! only Z: the two mask terms are prefix sums of q and N_k = N − k.
+//!
+//! The buffers are reused so that the working memory of one long profile is three FFT-sized
+//! arrays (about 6× the input for all lags) besides the outputs.
+
+use rayon::prelude::*;
+use realfft::num_complex::Complex;
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use std::sync::Arc;
+
+use super::{finite_mean, smooth_length, Profiles};
+use crate::error::{Error, Result};
+use crate::parallel;
+use crate::tolerances::HDC_DIRECT_WORK_FACTOR;
+
+/// Elementwise loops over at least this many values run in parallel.
+const PAR_LEN: usize = 1 << 15;
+
+/// Pooled height-difference correlation of a profile or scan.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hdc {
+    /// Lags in samples (multiply by dx for metres), increasing, all ≥ 1.
+    pub lags: Vec<usize>,
+    /// C_z at each lag, in the squared unit of the heights; NaN where `count` is 0.
+    pub cz: Vec<f64>,
+    /// Number of pairs N_k with both ends finite.
+    pub count: Vec<u64>,
+}
+
+impl Hdc {
+    fn from_sums(lags: Vec<usize>, sums: Vec<f64>, counts: Vec<f64>) -> Result<Self> {
+        let count: Vec<u64> = counts.iter().map(|&c| c.round().max(0.0) as u64).collect();
+        let cz: Vec<f64> = sums
+            .iter()
+            .zip(&count)
+            // Rounding can leave a tiny negative sum at a lag where all differences vanish.
+            .map(|(&s, &n)| if n == 0 { f64::NAN } else { s.max(0.0) / n as f64 })
+            .collect();
+        if count.iter().all(|&n| n == 0) {
+            return Err(Error::insufficient(
+                "z",
+                "no pair of finite heights at any requested lag (too many dropouts or too short)",
+            ));
+        }
+        Ok(Hdc { lags, cz, count })
+    }
+}
+
+fn check_input(z: &Profiles) -> Result<()> {
+    if z.cols() < 2 {
+        return Err(Error::insufficient(
+            "z",
+            format!("a profile needs at least 2 points for a height difference, got {}", z.cols()),
+        ));
+    }
+    if z.count_finite() == 0 {
+        return Err(Error::data("z", "all heights are NaN (dropouts)"));
+    }
+    Ok(())
+}
+
+/// C_z at every lag 1, 2, …, `max_lag` (in samples) by FFT correlation.
+///
+/// # Errors
+/// `max_lag` outside [1, cols − 1]; a profile shorter than 2 points; all heights NaN; no finite
+/// pair at any lag.
+pub fn height_difference_correlation(z: Profiles, max_lag: usize) -> Result<Hdc> {
+    check_input(&z)?;
+    if max_lag == 0 || max_lag >= z.cols() {
+        return Err(Error::parameter("max_lag", max_lag, "between 1 and the profile length − 1"));
+    }
+    let (sums, counts) = parallel::install(|| fft_sums(&z, max_lag));
+    Hdc::from_sums((1..=max_lag).collect(), sums[1..].to_vec(), counts[1..].to_vec())
+}
+
+/// C_z at the given lags (in samples, each in [1, cols − 1], strictly increasing).
+///
+/// Sums pairs directly when that is cheaper than the FFT path (few lags), else takes the
+/// requested lags from the all-lag FFT result; both are exact to rounding.
+pub fn height_difference_correlation_at(z: Profiles, lags: &[usize]) -> Result<Hdc> {
+    check_input(&z)?;
+    if lags.is_empty() {
+        return Err(Error::data("lags", "no lags given"));
+    }
+    if let Some(w) = lags.windows(2).find(|w| w[1] <= w[0]) {
+        return Err(Error::data("lags", format!("must be strictly increasing, got {} then {}", w[0], w[1])));
+    }
+    let (first, last) = (lags[0], lags[lags.len() - 1]);
+    if first == 0 || last >= z.cols() {
+        let bad = if first == 0 { first } else { last };
+        return Err(Error::parameter("lags", bad, "each between 1 and the profile length − 1"));
+    }
+    let n = z.cols() as f64;
+    let l = smooth_length(z.cols() + last) as f64;
+    let direct_cost = lags.len() as f64 * n;
+    let fft_cost = HDC_DIRECT_WORK_FACTOR * l * l.log2();
+    let (sums, counts) = parallel::install(|| {
+        if direct_cost <= fft_cost {
+            direct_sums(&z, lags)
+        } else {
+            let (s, c) = fft_sums(&z, last);
+            (lags.iter().map(|&k| s[k]).collect(), lags.iter().map(|&k| c[k]).collect())
+        }
+    });
+    Hdc::from_sums(lags.to_vec(), sums, counts)
+}
+
+/// Pair sums and counts at the given lags by direct summation, pooled over rows.
+fn direct_sums(z: &Profiles, lags: &[usize]) -> (Vec<f64>, Vec<f64>) {
+    lags.par_iter()
+        .map(|&k| {
+            z.iter_rows()
+                .filter(|row| row.len() > k)
+                .map(|row| {
+                    let (a, b) = (&row[..row.len() - k], &row[k..]);
+                    a.par_chunks(PAR_LEN)
+                        .zip(b.par_chunks(PAR_LEN))
+                        .map(|(a, b)| {
+                            let (mut s, mut c) = (0.0, 0.0);
+                            for (&x, &y) in a.iter().zip(b) {
+                                let d = y - x;
+                                if d.is_finite() {
+                                    s += d * d;
+                                    c += 1.0;
+                                }
+                            }
+                            (s, c)
+                        })
+                        .reduce(|| (0.0, 0.0), |p, q| (p.0 + q.0, p.1 + q.1))
+                })
+                .fold((0.0, 0.0), |p, q| (p.0 + q.0, p.1 + q.1))
+        })
+        .unzip()
+}
+
+/// Reusable FFT plans and buffers for rows of one length.
+struct Workspace {
+    forward: Arc<dyn RealToComplex<f64>>,
+    inverse: Arc<dyn ComplexToReal<f64>>,
+    real: Vec<f64>,
+    spec_a: Vec<Complex<f64>>,
+    spec_b: Vec<Complex<f64>>,
+    prefix: Vec<f64>,
+}
+
+impl Workspace {
+    fn new(l: usize) -> Self {
+        let mut planner = RealFftPlanner::<f64>::new();
+        let forward = planner.plan_fft_forward(l);
+        let inverse = planner.plan_fft_inverse(l);
+        let real = forward.make_input_vec();
+        let spec_a = forward.make_output_vec();
+        let spec_b = forward.make_output_vec();
+        Workspace { forward, inverse, real, spec_a, spec_b, prefix: Vec::new() }
+    }
+
+    fn len(&self) -> usize {
+        self.real.len()
+    }
+}
+
+/// Fills `buf[..row.len()]` with `f(row value)` and zero-pads the rest, in parallel when long.
+fn fill(buf: &mut [f64], row: &[f64], f: impl Fn(f64) -> f64 + Sync) {
+    let (head, tail) = buf.split_at_mut(row.len());
+    if head.len() >= PAR_LEN {
+        head.par_chunks_mut(PAR_LEN).zip(row.par_chunks(PAR_LEN)).for_each(|(h, r)| {
+            h.iter_mut().zip(r).for_each(|(h, &v)| *h = f(v));
+        });
+        tail.par_chunks_mut(PAR_LEN).for_each(|t| t.fill(0.0));
+    } else {
+        head.iter_mut().zip(row).for_each(|(h, &v)| *h = f(v));
+        tail.fill(0.0);
+    }
+}
+
+/// `a[j] = f(a[j], b[j])` over two spectra, in parallel when long.
+fn zip_spectra(
+    a: &mut [Complex<f64>],
+    b: &mut [Complex<f64>],
+    f: impl Fn(&mut Complex<f64>, &mut Complex<f64>) + Sync,
+) {
+    if a.len() >= PAR_LEN {
+        a.par_chunks_mut(PAR_LEN).zip(b.par_chunks_mut(PAR_LEN)).for_each(|(a, b)| {
+            a.iter_mut().zip(b.iter_mut()).for_each(|(x, y)| f(x, y));
+        });
+    } else {
+        a.iter_mut().zip(b.iter_mut()).for_each(|(x, y)| f(x, y));
+    }
+}
+
+// The plans come from realfft with matching lengths and the Hermitian inputs are built with zero
+// imaginary DC and Nyquist parts, so `process` cannot fail; a failure would be a bug here.
+fn forward(ws: &mut Workspace, into_b: bool) {
+    let out = if into_b { &mut ws.spec_b } else { &mut ws.spec_a };
+    let r = ws.forward.process(&mut ws.real, out);
+    debug_assert!(r.is_ok(), "forward FFT: {r:?}");
+}
+
+fn inverse(ws: &mut Workspace, from_b: bool) {
+    let inp = if from_b { &mut ws.spec_b } else { &mut ws.spec_a };
+    inp[0].im = 0.0;
+    if let Some(last) = inp.last_mut() {
+        last.im = 0.0;
+    }
+    let r = ws.inverse.process(inp, &mut ws.real);
+    debug_assert!(r.is_ok(), "inverse FFT: {r:?}");
+}
+
+/// Adds the pair sums and counts of one row at lags 0..=k_max into `sums` and `counts`.
+fn row_fft_sums(row: &[f64], k_max: usize, ws: &mut Workspace, sums: &mut [f64], counts: &mut [f64]) {
+    let (mean, n_finite) = finite_mean(row);
+    if n_finite < 2 {
+        return;
+    }
+    let n = row.len();
+    let k_top = k_max.min(n - 1);
+    let scale = 1.0 / ws.len() as f64;
+    let centred = move |v: f64| if v.is_finite() { v - mean } else { 0.0 };
+
+    if n_finite == n {
+        // No dropouts: C_k = Σ z_i z_{i+k} by FFT, the mask terms by prefix sums of q = z².
+        fill(&mut ws.real, row, centred);
+        ws.prefix.clear();
+        ws.prefix.reserve(n + 1);
+        ws.prefix.push(0.0);
+        let mut acc = 0.0;
+        for &v in &ws.real[..n] {
+            acc += v * v;
+            ws.prefix.push(acc);
+        }
+        forward(ws, false);
+        ws.spec_a.iter_mut().for_each(|c| *c = Complex::new(c.norm_sqr(), 0.0));
+        inverse(ws, false);
+        let p = &ws.prefix;
+        for k in 1..=k_top {
+            let mask_terms = p[n - k] + (p[n] - p[k]);
+            sums[k] += mask_terms - 2.0 * ws.real[k] * scale;
+            counts[k] += (n - k) as f64;
+        }
+        return;
+    }
+
+    // 1. M = FFT(m) into spec_a.
+    fill(&mut ws.real, row, |v| if v.is_finite() { 1.0 } else { 0.0 });
+    forward(ws, false);
+    // 2. Q = FFT(q) into spec_b; keep (2 Re(M̄ Q), |M|²) in spec_b.
+    fill(&mut ws.real, row, move |v| {
+        let c = centred(v);
+        c * c
+    });
+    forward(ws, true);
+    let (mut a, mut b) = (std::mem::take(&mut ws.spec_a), std::mem::take(&mut ws.spec_b));
+    zip_spectra(&mut a, &mut b, |m, q| {
+        *q = Complex::new(2.0 * (m.conj() * *q).re, m.norm_sqr());
+    });
+    ws.spec_a = a;
+    ws.spec_b = b;
+    // 3. Z = FFT(z⁰) into spec_a; spec_a ← Ŝ = 2 Re(M̄ Q) − 2|Z|², spec_b ← N̂ = |M|².
+    fill(&mut ws.real, row, centred);
+    forward(ws, false);
+    let (mut a, mut b) = (std::mem::take(&mut ws.spec_a), std::mem::take(&mut ws.spec_b));
+    zip_spectra(&mut a, &mut b, |zc, sn| {
+        *zc = Complex::new(sn.re - 2.0 * zc.norm_sqr(), 0.0);
+        *sn = Complex::new(sn.im, 0.0);
+    });
+    ws.spec_a = a;
+    ws.spec_b = b;
+    // 4. Inverse transforms.
+    inverse(ws, false);
+    sums[1..=k_top].iter_mut().zip(&ws.real[1..=k_top]).for_each(|(s, &v)| *s += v * scale);
+    inverse(ws, true);
+    counts[1..=k_top].iter_mut().zip(&ws.real[1..=k_top]).for_each(|(c, &v)| *c += (v * scale).round());
+}
+
+/// Pooled pair sums and counts at lags 0..=k_max (index = lag) by FFT.
+fn fft_sums(z: &Profiles, k_max: usize) -> (Vec<f64>, Vec<f64>) {
+    let l = smooth_length(z.cols() + k_max);
+    if z.rows() == 1 {
+        let mut ws = Workspace::new(l);
+        let (mut sums, mut counts) = (vec![0.0; k_max + 1], vec![0.0; k_max + 1]);
+        row_fft_sums(z.row(0), k_max, &mut ws, &mut sums, &mut counts);
+        return (sums, counts);
+    }
+    let rows: Vec<&[f64]> = z.iter_rows().collect();
+    rows.par_iter()
+        .fold(
+            || (Workspace::new(l), vec![0.0; k_max + 1], vec![0.0; k_max + 1]),
+            |(mut ws, mut s, mut c), row| {
+                row_fft_sums(row, k_max, &mut ws, &mut s, &mut c);
+                (ws, s, c)
+            },
+        )
+        .map(|(_, s, c)| (s, c))
+        .reduce(
+            || (vec![0.0; k_max + 1], vec![0.0; k_max + 1]),
+            |(mut s1, mut c1), (s2, c2)| {
+                s1.iter_mut().zip(&s2).for_each(|(a, b)| *a += b);
+                c1.iter_mut().zip(&c2).for_each(|(a, b)| *a += b);
+                (s1, c1)
+            },
+        )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn brute(z: &[f64], rows: usize, cols: usize, k: usize) -> (f64, u64) {
+        let (mut s, mut c) = (0.0, 0u64);
+        for r in 0..rows {
+            let row = &z[r * cols..(r + 1) * cols];
+            for i in 0..cols.saturating_sub(k) {
+                let d = row[i + k] - row[i];
+                if d.is_finite() {
+                    s += d * d;
+                    c += 1;
+                }
+            }
+        }
+        (s, c)
+    }
+
+    fn sample(rows: usize, cols: usize, drop_every: usize) -> Vec<f64> {
+        (0..rows * cols)
+            .map(|i| {
+                if drop_every > 0 && (i * 7919) % drop_every == 0 {
+                    f64::NAN
+                } else {
+                    ((i as f64) * 0.37).sin() * 1e-3 + ((i * i) % 13) as f64 * 1e-5
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn fft_and_direct_match_bruteforce_with_dropouts() {
+        for &(rows, cols, drop) in &[(1, 50, 0), (1, 97, 5), (3, 64, 4), (4, 33, 0), (2, 200, 3)] {
+            let z = sample(rows, cols, drop);
+            let p = Profiles::new("z", &z, rows, cols).unwrap();
+            let all = height_difference_correlation(p, cols - 1).unwrap();
+            let lags: Vec<usize> = (1..cols).step_by(3).collect();
+            let direct = parallel::install(|| direct_sums(&p, &lags));
+            for (j, &k) in all.lags.iter().enumerate() {
+                let (s, c) = brute(&z, rows, cols, k);
+                assert_eq!(all.count[j], c, "count rows={rows} cols={cols} k={k}");
+                if c > 0 {
+                    let want = s / c as f64;
+                    assert!((all.cz[j] - want).abs() <= 1e-9 * want.max(1e-12), "k={k}: {} vs {want}", all.cz[j]);
+                }
+            }
+            for (j, &k) in lags.iter().enumerate() {
+                let (s, c) = brute(&z, rows, cols, k);
+                assert_eq!(direct.1[j], c as f64);
+                assert!((direct.0[j] - s).abs() <= 1e-12 * s.max(1e-300));
+            }
+        }
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let nan = [f64::NAN; 10];
+        assert!(height_difference_correlation(Profiles::single("z", &nan).unwrap(), 3).is_err());
+        let z = [1.0, 2.0, 3.0];
+        let p = Profiles::single("z", &z).unwrap();
+        assert!(height_difference_correlation(p, 3).is_err());
+        assert!(height_difference_correlation(p, 0).is_err());
+        assert!(height_difference_correlation_at(p, &[2, 1]).is_err());
+        assert!(height_difference_correlation_at(p, &[]).is_err());
+        assert!(Profiles::single("z", &[1.0, f64::INFINITY]).is_err());
+        assert!(Profiles::new("z", &z, 2, 2).is_err());
+    }
+}

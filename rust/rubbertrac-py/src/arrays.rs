@@ -1,0 +1,32 @@
+//! Borrowing NumPy arrays as core views, without copying.
+
+use numpy::{PyReadonlyArray1, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use rubbertrac_core::surface::Profiles;
+
+use crate::errors::{to_py, InvalidDataError};
+
+/// A contiguous float64 array as a slice; the Python layer converts other layouts once.
+pub fn slice1<'a>(name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
+    a.as_slice()
+        .map_err(|_| InvalidDataError::new_err(format!("{name}: array must be C-contiguous float64")))
+}
+
+/// A 1-D (one profile) or 2-D (rows are profiles) C-contiguous float64 array as [`Profiles`].
+pub fn profiles<'a>(name: &'static str, a: &'a PyReadonlyArrayDyn<'_, f64>) -> PyResult<Profiles<'a>> {
+    let shape = a.shape().to_vec();
+    let data = a
+        .as_slice()
+        .map_err(|_| InvalidDataError::new_err(format!("{name}: array must be C-contiguous float64")))?;
+    let (rows, cols) = match shape.as_slice() {
+        [n] => (1, *n),
+        [r, c] => (*r, *c),
+        _ => {
+            return Err(InvalidDataError::new_err(format!(
+                "{name}: expected a 1-D profile or a 2-D scan, got an array of {} dimensions",
+                shape.len()
+            )))
+        }
+    };
+    Profiles::new(name, data, rows, cols).map_err(to_py)
+}
