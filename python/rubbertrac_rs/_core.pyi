@@ -19,3 +19,24 @@ def hdc_all(
 def hdc_at(
     z: NDArray[np.float64], lags: NDArray[np.int64]
 ) -> tuple[NDArray[np.uint64], NDArray[np.float64], NDArray[np.uint64]]: ...
+
+# surface: power spectral density (one-sided, Parseval-normalised);
+# returns (f, psd, segments, skipped, bridged)
+def psd_periodogram(
+    z: NDArray[np.float64],
+    dx: float,
+    window_name: str,
+    detrend_name: str,
+    max_gap: int,
+    max_bridged_fraction: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], int, int, int]: ...
+def psd_welch(
+    z: NDArray[np.float64],
+    dx: float,
+    nperseg: int,
+    noverlap: int,
+    window_name: str,
+    detrend_name: str,
+    max_gap: int,
+    max_bridged_fraction: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], int, int, int]: ...

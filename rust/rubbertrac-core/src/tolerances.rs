@@ -9,3 +9,9 @@ pub const HDC_DIRECT_WORK_FACTOR: f64 = 25.0;
 
 /// Relative tolerance of 1-D minimisations in the self-affine fits (breakpoint in log λ).
 pub const FIT_BREAK_XTOL: f64 = 1e-10;
+
+/// Default longest run of NaN dropouts bridged by linear interpolation for a PSD, in samples.
+pub const PSD_DEFAULT_MAX_GAP: usize = 8;
+
+/// Default largest fraction of bridged samples a PSD accepts.
+pub const PSD_DEFAULT_MAX_BRIDGED_FRACTION: f64 = 0.1;

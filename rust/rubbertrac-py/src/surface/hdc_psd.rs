@@ -3,9 +3,12 @@
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 use rubbertrac_core::surface::hdc;
+use rubbertrac_core::surface::psd::{self, Detrend, DropoutPolicy, Window};
 
 use crate::arrays::profiles;
 use crate::errors::{to_py, InvalidParameterError};
+
+type PsdResult<'py> = (Array<'py, f64>, Array<'py, f64>, usize, usize, usize);
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
 type HdcArrays<'py> = (Array<'py, u64>, Array<'py, f64>, Array<'py, u64>);
@@ -40,7 +43,80 @@ fn hdc_at<'py>(
     Ok(hdc_arrays(py, h))
 }
 
+fn window(name: &str) -> PyResult<Window> {
+    Ok(match name {
+        "boxcar" => Window::Boxcar,
+        "hann" => Window::Hann,
+        "hamming" => Window::Hamming,
+        "blackman" => Window::Blackman,
+        other => {
+            return Err(InvalidParameterError::new_err(format!(
+                "window must be one of 'boxcar', 'hann', 'hamming', 'blackman', got {other:?}"
+            )))
+        }
+    })
+}
+
+fn detrend(name: &str) -> PyResult<Detrend> {
+    Ok(match name {
+        "none" => Detrend::None,
+        "mean" => Detrend::Mean,
+        "linear" => Detrend::Linear,
+        other => {
+            return Err(InvalidParameterError::new_err(format!(
+                "detrend must be one of 'none', 'mean', 'linear', got {other:?}"
+            )))
+        }
+    })
+}
+
+fn psd_result(py: Python<'_>, s: psd::Psd) -> PsdResult<'_> {
+    (s.freq.into_pyarray(py), s.psd.into_pyarray(py), s.segments, s.skipped, s.bridged)
+}
+
+/// (f, psd, segments, skipped, bridged): periodogram averaged over rows.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn psd_periodogram<'py>(
+    py: Python<'py>,
+    z: PyReadonlyArrayDyn<'py, f64>,
+    dx: f64,
+    window_name: &str,
+    detrend_name: &str,
+    max_gap: usize,
+    max_bridged_fraction: f64,
+) -> PyResult<PsdResult<'py>> {
+    let p = profiles("z", &z)?;
+    let (w, d) = (window(window_name)?, detrend(detrend_name)?);
+    let policy = DropoutPolicy { max_gap, max_bridged_fraction };
+    let s = py.detach(|| psd::periodogram(p, dx, w, d, policy)).map_err(to_py)?;
+    Ok(psd_result(py, s))
+}
+
+/// (f, psd, segments, skipped, bridged): Welch average over segments of all rows.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn psd_welch<'py>(
+    py: Python<'py>,
+    z: PyReadonlyArrayDyn<'py, f64>,
+    dx: f64,
+    nperseg: usize,
+    noverlap: usize,
+    window_name: &str,
+    detrend_name: &str,
+    max_gap: usize,
+    max_bridged_fraction: f64,
+) -> PyResult<PsdResult<'py>> {
+    let p = profiles("z", &z)?;
+    let (w, d) = (window(window_name)?, detrend(detrend_name)?);
+    let policy = DropoutPolicy { max_gap, max_bridged_fraction };
+    let s = py.detach(|| psd::welch(p, dx, nperseg, noverlap, w, d, policy)).map_err(to_py)?;
+    Ok(psd_result(py, s))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(psd_periodogram, m)?)?;
+    m.add_function(wrap_pyfunction!(psd_welch, m)?)?;
     m.add_function(wrap_pyfunction!(hdc_all, m)?)?;
     m.add_function(wrap_pyfunction!(hdc_at, m)?)?;
     Ok(())
