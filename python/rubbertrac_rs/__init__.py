@@ -19,17 +19,20 @@ from rubbertrac_rs._core import (
     get_num_threads,
     set_num_threads,
 )
+from rubbertrac_rs._data import EXAMPLES, example_path
 from rubbertrac_rs.io import *  # noqa: F403
 from rubbertrac_rs.io import __all__ as _all_io
 from rubbertrac_rs.surface import *  # noqa: F403
 from rubbertrac_rs.surface import __all__ as _all_surface
 
 __all__ = [
+    "EXAMPLES",
     "ConvergenceError",
     "InsufficientDataError",
     "InvalidDataError",
     "InvalidParameterError",
     "RubbertracError",
+    "example_path",
     "get_num_threads",
     "set_num_threads",
     *_all_io,

@@ -17,16 +17,17 @@
 //! ```
 //!
 //! are correlations. With zero padding to a length L ≥ N + k_max (chosen 7-smooth, see
-//! [`super::smooth_length`]) their spectra are 2 Re(M̄ Q) − 2 |Z|² and |M|², so three forward and
-//! two inverse real FFTs give every lag exactly (to rounding). A profile without dropouts needs
+//! [`super::smooth_length`]) their spectra are 2 Re(M̄ Q) − 2 |Z|² and |M|², both real and even,
+//! so three forward real FFTs and two more for the inverse transforms (a real even spectrum's
+//! inverse is its forward transform) give every lag exactly (to rounding). A profile without dropouts needs
 //! only Z: the two mask terms are prefix sums of q and N_k = N − k.
 //!
 //! The buffers are reused so that the working memory of one long profile is three FFT-sized
-//! arrays (about 6× the input for all lags) besides the outputs.
+//! arrays (about 6× the input for all lags) and one FFT plan (about 3×) besides the outputs.
 
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
-use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use realfft::{RealFftPlanner, RealToComplex};
 use std::sync::Arc;
 
 use super::{finite_mean, smooth_length, Profiles};
@@ -37,33 +38,53 @@ use crate::tolerances::HDC_DIRECT_WORK_FACTOR;
 /// Elementwise loops over at least this many values run in parallel.
 const PAR_LEN: usize = 1 << 15;
 
+/// The lags of an [`Hdc`], in samples.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Lags {
+    /// Every lag 1, 2, …, `max_lag` (not materialised: a long profile has millions).
+    Consecutive {
+        /// The largest lag.
+        max_lag: usize,
+    },
+    /// The listed lags, strictly increasing.
+    Listed(Vec<usize>),
+}
+
+impl Lags {
+    /// The lags as a vector.
+    pub fn to_vec(&self) -> Vec<usize> {
+        match self {
+            Lags::Consecutive { max_lag } => (1..=*max_lag).collect(),
+            Lags::Listed(v) => v.clone(),
+        }
+    }
+}
+
 /// Pooled height-difference correlation of a profile or scan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hdc {
     /// Lags in samples (multiply by dx for metres), increasing, all ≥ 1.
-    pub lags: Vec<usize>,
+    pub lags: Lags,
     /// C_z at each lag, in the squared unit of the heights; NaN where `count` is 0.
     pub cz: Vec<f64>,
     /// Number of pairs N_k with both ends finite.
-    pub count: Vec<u64>,
+    pub count: Vec<i64>,
 }
 
 impl Hdc {
-    fn from_sums(lags: Vec<usize>, sums: Vec<f64>, counts: Vec<f64>) -> Result<Self> {
-        let count: Vec<u64> = counts.iter().map(|&c| c.round().max(0.0) as u64).collect();
-        let cz: Vec<f64> = sums
-            .iter()
-            .zip(&count)
-            // Rounding can leave a tiny negative sum at a lag where all differences vanish.
-            .map(|(&s, &n)| if n == 0 { f64::NAN } else { s.max(0.0) / n as f64 })
-            .collect();
+    /// Turns pooled pair sums (in place) and counts into C_z.
+    fn from_sums(lags: Lags, mut sums: Vec<f64>, counts: Vec<f64>) -> Result<Self> {
+        let count: Vec<i64> = counts.iter().map(|&c| c.round().max(0.0) as i64).collect();
+        drop(counts);
+        // Rounding can leave a tiny negative sum at a lag where all differences vanish.
+        sums.iter_mut().zip(&count).for_each(|(s, &n)| *s = if n == 0 { f64::NAN } else { s.max(0.0) / n as f64 });
         if count.iter().all(|&n| n == 0) {
             return Err(Error::insufficient(
                 "z",
                 "no pair of finite heights at any requested lag (too many dropouts or too short)",
             ));
         }
-        Ok(Hdc { lags, cz, count })
+        Ok(Hdc { lags, cz: sums, count })
     }
 }
 
@@ -91,7 +112,7 @@ pub fn height_difference_correlation(z: Profiles, max_lag: usize) -> Result<Hdc>
         return Err(Error::parameter("max_lag", max_lag, "between 1 and the profile length − 1"));
     }
     let (sums, counts) = parallel::install(|| fft_sums(&z, max_lag));
-    Hdc::from_sums((1..=max_lag).collect(), sums[1..].to_vec(), counts[1..].to_vec())
+    Hdc::from_sums(Lags::Consecutive { max_lag }, sums, counts)
 }
 
 /// C_z at the given lags (in samples, each in [1, cols − 1], strictly increasing).
@@ -120,10 +141,10 @@ pub fn height_difference_correlation_at(z: Profiles, lags: &[usize]) -> Result<H
             direct_sums(&z, lags)
         } else {
             let (s, c) = fft_sums(&z, last);
-            (lags.iter().map(|&k| s[k]).collect(), lags.iter().map(|&k| c[k]).collect())
+            (lags.iter().map(|&k| s[k - 1]).collect(), lags.iter().map(|&k| c[k - 1]).collect())
         }
     });
-    Hdc::from_sums(lags.to_vec(), sums, counts)
+    Hdc::from_sums(Lags::Listed(lags.to_vec()), sums, counts)
 }
 
 /// Pair sums and counts at the given lags by direct summation, pooled over rows.
@@ -157,7 +178,6 @@ fn direct_sums(z: &Profiles, lags: &[usize]) -> (Vec<f64>, Vec<f64>) {
 /// Reusable FFT plans and buffers for rows of one length.
 struct Workspace {
     forward: Arc<dyn RealToComplex<f64>>,
-    inverse: Arc<dyn ComplexToReal<f64>>,
     real: Vec<f64>,
     spec_a: Vec<Complex<f64>>,
     spec_b: Vec<Complex<f64>>,
@@ -168,11 +188,10 @@ impl Workspace {
     fn new(l: usize) -> Self {
         let mut planner = RealFftPlanner::<f64>::new();
         let forward = planner.plan_fft_forward(l);
-        let inverse = planner.plan_fft_inverse(l);
         let real = forward.make_input_vec();
         let spec_a = forward.make_output_vec();
-        let spec_b = forward.make_output_vec();
-        Workspace { forward, inverse, real, spec_a, spec_b, prefix: Vec::new() }
+        // spec_b is allocated on first use: rows without dropouts never need it.
+        Workspace { forward, real, spec_a, spec_b: Vec::new(), prefix: Vec::new() }
     }
 
     fn len(&self) -> usize {
@@ -209,26 +228,98 @@ fn zip_spectra(
     }
 }
 
-// The plans come from realfft with matching lengths and the Hermitian inputs are built with zero
-// imaginary DC and Nyquist parts, so `process` cannot fail; a failure would be a bug here.
+// The plan and its buffers come from realfft with matching lengths, so `process` cannot fail; a
+// failure would be a bug here.
 fn forward(ws: &mut Workspace, into_b: bool) {
     let out = if into_b { &mut ws.spec_b } else { &mut ws.spec_a };
     let r = ws.forward.process(&mut ws.real, out);
     debug_assert!(r.is_ok(), "forward FFT: {r:?}");
 }
 
-fn inverse(ws: &mut Workspace, from_b: bool) {
-    let inp = if from_b { &mut ws.spec_b } else { &mut ws.spec_a };
-    inp[0].im = 0.0;
-    if let Some(last) = inp.last_mut() {
-        last.im = 0.0;
+/// Inverse DFT of a real, even spectrum by a *forward* real FFT.
+///
+/// For a spectrum R_j that is real and even (R_{L−j} = R_j), the inverse DFT
+/// s_k = (1/L) Σ_j R_j e^{+2πijk/L} equals (1/L) Σ_j R_j e^{−2πijk/L}, the forward DFT of the
+/// even extension, and is real. Reusing the forward plan saves the inverse plan's twiddle tables
+/// (as large as three input arrays for a 10⁷-point profile). `R_j` is read from the real parts of
+/// `spec` (j = 0..=L/2), and the result s_k·L lands in the real parts of `spec`.
+fn inverse_even(ws: &mut Workspace, from_b: bool) {
+    let l = ws.real.len();
+    let spec = if from_b { &mut ws.spec_b } else { &mut ws.spec_a };
+    let half = spec.len(); // L/2 + 1 (L even) or (L + 1)/2 (L odd)
+    let real = &mut ws.real;
+    for j in 0..half {
+        real[j] = spec[j].re;
     }
-    let r = ws.inverse.process(inp, &mut ws.real);
-    debug_assert!(r.is_ok(), "inverse FFT: {r:?}");
+    for j in 1..half {
+        if l - j >= half {
+            real[l - j] = spec[j].re;
+        }
+    }
+    let r = ws.forward.process(real, spec);
+    debug_assert!(r.is_ok(), "forward FFT: {r:?}");
 }
 
-/// Adds the pair sums and counts of one row at lags 0..=k_max into `sums` and `counts`.
-fn row_fft_sums(row: &[f64], k_max: usize, ws: &mut Workspace, sums: &mut [f64], counts: &mut [f64]) {
+/// Receives the results of one row: the pair sums at lags 1..=k (`sums`), then the pair counts.
+trait RowSink {
+    /// `values[k − 1].re · scale` is the pair sum at lag k.
+    fn sums(&mut self, values: &[Complex<f64>], scale: f64);
+    /// Called after [`RowSink::sums`]: `values[k − 1].re · scale` is the pair count at lag k.
+    fn counts(&mut self, values: &[Complex<f64>], scale: f64);
+    /// Counts of a row without dropouts: N_k = n − k.
+    fn counts_full(&mut self, n: usize);
+}
+
+/// Accumulates the rows of a scan (index = lag − 1).
+struct Accumulate {
+    sums: Vec<f64>,
+    counts: Vec<f64>,
+}
+
+impl RowSink for Accumulate {
+    fn sums(&mut self, values: &[Complex<f64>], scale: f64) {
+        self.sums.iter_mut().zip(values).for_each(|(s, v)| *s += v.re * scale);
+    }
+    fn counts(&mut self, values: &[Complex<f64>], scale: f64) {
+        self.counts.iter_mut().zip(values).for_each(|(c, v)| *c += (v.re * scale).round());
+    }
+    fn counts_full(&mut self, n: usize) {
+        self.counts.iter_mut().enumerate().for_each(|(j, c)| *c += n.saturating_sub(j + 1) as f64);
+    }
+}
+
+/// Takes the results of a single long profile, allocating each output only when it is needed.
+#[derive(Default)]
+struct Collect {
+    sums: Vec<f64>,
+    counts: Vec<f64>,
+}
+
+impl RowSink for Collect {
+    fn sums(&mut self, values: &[Complex<f64>], scale: f64) {
+        self.sums = par_map(values, |v| v * scale);
+    }
+    fn counts(&mut self, values: &[Complex<f64>], scale: f64) {
+        self.counts = par_map(values, |v| (v * scale).round());
+    }
+    fn counts_full(&mut self, n: usize) {
+        self.counts = (1..=self.sums.len()).map(|k| n.saturating_sub(k) as f64).collect();
+    }
+}
+
+/// `f` of the real parts, in parallel.
+fn par_map(values: &[Complex<f64>], f: impl Fn(f64) -> f64 + Sync) -> Vec<f64> {
+    let mut out = vec![0.0; values.len()];
+    out.par_chunks_mut(PAR_LEN).zip(values.par_chunks(PAR_LEN)).for_each(|(o, v)| {
+        o.iter_mut().zip(v).for_each(|(o, v)| *o = f(v.re));
+    });
+    out
+}
+
+/// Pair sums and counts of one row at lags 1..=k_max, handed to `sink`. With `release`, the
+/// workspace's first spectrum is freed once it is no longer needed (single long profile: this
+/// keeps the working memory at three FFT buffers plus the outputs).
+fn row_fft(row: &[f64], k_max: usize, ws: &mut Workspace, sink: &mut impl RowSink, release: bool) {
     let (mean, n_finite) = finite_mean(row);
     if n_finite < 2 {
         return;
@@ -251,13 +342,14 @@ fn row_fft_sums(row: &[f64], k_max: usize, ws: &mut Workspace, sums: &mut [f64],
         }
         forward(ws, false);
         ws.spec_a.iter_mut().for_each(|c| *c = Complex::new(c.norm_sqr(), 0.0));
-        inverse(ws, false);
+        inverse_even(ws, false);
         let p = &ws.prefix;
+        // s_k = Σ_{i<n−k} q_i + Σ_{i≥k} q_i − 2 C_k, written over the inverse FFT in place.
         for k in 1..=k_top {
-            let mask_terms = p[n - k] + (p[n] - p[k]);
-            sums[k] += mask_terms - 2.0 * ws.real[k] * scale;
-            counts[k] += (n - k) as f64;
+            ws.spec_a[k].re = (p[n - k] + (p[n] - p[k])) / scale - 2.0 * ws.spec_a[k].re;
         }
+        sink.sums(&ws.spec_a[1..=k_top], scale);
+        sink.counts_full(n);
         return;
     }
 
@@ -269,57 +361,66 @@ fn row_fft_sums(row: &[f64], k_max: usize, ws: &mut Workspace, sums: &mut [f64],
         let c = centred(v);
         c * c
     });
+    if ws.spec_b.is_empty() {
+        ws.spec_b = ws.forward.make_output_vec();
+    }
     forward(ws, true);
     let (mut a, mut b) = (std::mem::take(&mut ws.spec_a), std::mem::take(&mut ws.spec_b));
     zip_spectra(&mut a, &mut b, |m, q| {
         *q = Complex::new(2.0 * (m.conj() * *q).re, m.norm_sqr());
     });
-    ws.spec_a = a;
-    ws.spec_b = b;
     // 3. Z = FFT(z⁰) into spec_a; spec_a ← Ŝ = 2 Re(M̄ Q) − 2|Z|², spec_b ← N̂ = |M|².
+    ws.spec_a = a;
     fill(&mut ws.real, row, centred);
     forward(ws, false);
-    let (mut a, mut b) = (std::mem::take(&mut ws.spec_a), std::mem::take(&mut ws.spec_b));
+    let mut a = std::mem::take(&mut ws.spec_a);
     zip_spectra(&mut a, &mut b, |zc, sn| {
         *zc = Complex::new(sn.re - 2.0 * zc.norm_sqr(), 0.0);
         *sn = Complex::new(sn.im, 0.0);
     });
     ws.spec_a = a;
     ws.spec_b = b;
-    // 4. Inverse transforms.
-    inverse(ws, false);
-    sums[1..=k_top].iter_mut().zip(&ws.real[1..=k_top]).for_each(|(s, &v)| *s += v * scale);
-    inverse(ws, true);
-    counts[1..=k_top].iter_mut().zip(&ws.real[1..=k_top]).for_each(|(c, &v)| *c += (v * scale).round());
+    // 4. Inverse transforms (of real, even spectra).
+    inverse_even(ws, false);
+    sink.sums(&ws.spec_a[1..=k_top], scale);
+    if release {
+        ws.spec_a = Vec::new();
+    }
+    inverse_even(ws, true);
+    sink.counts(&ws.spec_b[1..=k_top], scale);
 }
 
-/// Pooled pair sums and counts at lags 0..=k_max (index = lag) by FFT.
+/// Pooled pair sums and counts at lags 1..=k_max (index = lag − 1) by FFT.
 fn fft_sums(z: &Profiles, k_max: usize) -> (Vec<f64>, Vec<f64>) {
     let l = smooth_length(z.cols() + k_max);
     if z.rows() == 1 {
         let mut ws = Workspace::new(l);
-        let (mut sums, mut counts) = (vec![0.0; k_max + 1], vec![0.0; k_max + 1]);
-        row_fft_sums(z.row(0), k_max, &mut ws, &mut sums, &mut counts);
-        return (sums, counts);
+        let mut sink = Collect::default();
+        row_fft(z.row(0), k_max, &mut ws, &mut sink, true);
+        drop(ws);
+        if sink.sums.is_empty() {
+            return (vec![0.0; k_max], vec![0.0; k_max]);
+        }
+        return (sink.sums, sink.counts);
     }
     let rows: Vec<&[f64]> = z.iter_rows().collect();
-    rows.par_iter()
+    let empty = || Accumulate { sums: vec![0.0; k_max], counts: vec![0.0; k_max] };
+    let acc = rows
+        .par_iter()
         .fold(
-            || (Workspace::new(l), vec![0.0; k_max + 1], vec![0.0; k_max + 1]),
-            |(mut ws, mut s, mut c), row| {
-                row_fft_sums(row, k_max, &mut ws, &mut s, &mut c);
-                (ws, s, c)
+            || (Workspace::new(l), empty()),
+            |(mut ws, mut acc), row| {
+                row_fft(row, k_max, &mut ws, &mut acc, false);
+                (ws, acc)
             },
         )
-        .map(|(_, s, c)| (s, c))
-        .reduce(
-            || (vec![0.0; k_max + 1], vec![0.0; k_max + 1]),
-            |(mut s1, mut c1), (s2, c2)| {
-                s1.iter_mut().zip(&s2).for_each(|(a, b)| *a += b);
-                c1.iter_mut().zip(&c2).for_each(|(a, b)| *a += b);
-                (s1, c1)
-            },
-        )
+        .map(|(_, acc)| acc)
+        .reduce(empty, |mut a, b| {
+            a.sums.iter_mut().zip(&b.sums).for_each(|(x, y)| *x += y);
+            a.counts.iter_mut().zip(&b.counts).for_each(|(x, y)| *x += y);
+            a
+        });
+    (acc.sums, acc.counts)
 }
 
 #[cfg(test)]
@@ -361,9 +462,9 @@ mod tests {
             let all = height_difference_correlation(p, cols - 1).unwrap();
             let lags: Vec<usize> = (1..cols).step_by(3).collect();
             let direct = parallel::install(|| direct_sums(&p, &lags));
-            for (j, &k) in all.lags.iter().enumerate() {
+            for (j, &k) in all.lags.to_vec().iter().enumerate() {
                 let (s, c) = brute(&z, rows, cols, k);
-                assert_eq!(all.count[j], c, "count rows={rows} cols={cols} k={k}");
+                assert_eq!(all.count[j] as u64, c, "count rows={rows} cols={cols} k={k}");
                 if c > 0 {
                     let want = s / c as f64;
                     assert!((all.cz[j] - want).abs() <= 1e-9 * want.max(1e-12), "k={k}: {} vs {want}", all.cz[j]);

@@ -11,14 +11,18 @@ use crate::errors::{to_py, InvalidParameterError};
 type PsdResult<'py> = (Array<'py, f64>, Array<'py, f64>, usize, usize, usize);
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
-type HdcArrays<'py> = (Array<'py, u64>, Array<'py, f64>, Array<'py, u64>);
+/// (lags in samples, or None for every lag 1..=len(cz); cz; count)
+type HdcArrays<'py> = (Option<Array<'py, i64>>, Array<'py, f64>, Array<'py, i64>);
 
 fn hdc_arrays<'py>(py: Python<'py>, h: hdc::Hdc) -> HdcArrays<'py> {
-    let lags: Vec<u64> = h.lags.iter().map(|&k| k as u64).collect();
-    (lags.into_pyarray(py), h.cz.into_pyarray(py), h.count.into_pyarray(py))
+    let lags = match h.lags {
+        hdc::Lags::Consecutive { .. } => None,
+        hdc::Lags::Listed(v) => Some(v.iter().map(|&k| k as i64).collect::<Vec<i64>>().into_pyarray(py)),
+    };
+    (lags, h.cz.into_pyarray(py), h.count.into_pyarray(py))
 }
 
-/// (lags, cz, count) at every lag 1..=max_lag (samples), Eq. 7 by FFT.
+/// (None, cz, count) at every lag 1..=max_lag (samples), Eq. 7 by FFT.
 #[pyfunction]
 fn hdc_all<'py>(py: Python<'py>, z: PyReadonlyArrayDyn<'py, f64>, max_lag: usize) -> PyResult<HdcArrays<'py>> {
     let p = profiles("z", &z)?;
