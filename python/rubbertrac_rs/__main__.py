@@ -1,0 +1,133 @@
+"""Command line: ``python -m rubbertrac_rs analyse [scan]`` (also installed as ``rubbertrac``).
+
+Runs the surface pipeline of MODEL.md §1 on a scan — by default the bundled CAPTIF road profile —
+and prints what the friction model needs of the road: the self-affine descriptors D, ξ⊥, ξ∥
+from C_z (Eq. 8) with their standard errors, the cross-check from the PSD (Eq. 9), the height
+distribution and the summit parameters s and z_0. Writes a plot of C_z and the fit.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import rubbertrac_rs as rt
+
+
+def _analyse(args: argparse.Namespace) -> dict[str, Any]:
+    path = Path(args.scan) if args.scan else rt.example_path("captif-0")
+    kwargs: dict[str, Any] = {}
+    if args.dx is not None:
+        kwargs["dx"] = args.dx
+    scan = rt.load_scan(path, **kwargs)
+    z, dx = scan.z, scan.dx
+    print(f"scan      {path.name}: {scan!r}")
+    cleaned = rt.despike(z)
+    z = rt.detrend(cleaned.z, kind=args.detrend)
+    print(f"despike   removed {cleaned.removed} points "
+          f"({100 * cleaned.removed / z.size:.2f} %); detrend: {args.detrend}")
+
+    hdc = rt.height_difference_correlation(z, dx, lags="log", n_lags=120)
+    fit = rt.fit_self_affine(hdc)
+    nperseg = min(args.nperseg, z.shape[-1])
+    psd = rt.power_spectrum(z, dx, method="welch", nperseg=nperseg)
+    fit_psd = rt.fit_self_affine_psd(psd)
+    stats = rt.height_distribution(z)
+    summ = rt.summits(z, dx, fit.xi_par)
+
+    lo, hi = fit.lag_range
+    print(f"C_z fit   (Eq. 8, lags {lo * 1e3:.3g}–{hi * 1e3:.3g} mm, {fit.n_points} points)")
+    print(f"          D      = {fit.D:.3f} ± {fit.D_err:.3f}")
+    print(f"          ξ⊥     = {fit.xi_perp * 1e3:.3f} ± {fit.xi_perp_err * 1e3:.3f} mm")
+    print(f"          ξ∥     = {fit.xi_par * 1e3:.3f} ± {fit.xi_par_err * 1e3:.3f} mm")
+    print(f"PSD fit   (Eq. 9, Welch {psd.n_segments} segments of {nperseg}, "
+          f"{psd.n_skipped} skipped for dropouts)")
+    print(f"          D = {fit_psd.D:.3f} ± {fit_psd.D_err:.3f},  ξ⊥ = {fit_psd.xi_perp * 1e3:.3f} mm,"
+          f"  ξ∥ = {fit_psd.xi_par * 1e3:.3f} mm")
+    print(f"heights   σ = {stats.sigma * 1e3:.3f} mm, skewness = {stats.skewness:.3f}, "
+          f"kurtosis = {stats.kurtosis:.3f}")
+    print(f"summits   window ξ∥: {summ.count} summits, s = {summ.scale:.3f}, "
+          f"z_0 = {summ.shift * 1e3:.3f} mm")
+
+    result = {
+        "scan": str(path), "dx": dx, "points": int(z.size), "dropouts": int(np.isnan(scan.z).sum()),
+        "despiked": int(cleaned.removed),
+        "hdc_fit": {"D": fit.D, "D_err": fit.D_err, "xi_perp": fit.xi_perp,
+                    "xi_perp_err": fit.xi_perp_err, "xi_par": fit.xi_par,
+                    "xi_par_err": fit.xi_par_err, "lag_range": list(fit.lag_range)},
+        "psd_fit": {"D": fit_psd.D, "xi_perp": fit_psd.xi_perp, "xi_par": fit_psd.xi_par},
+        "heights": {"sigma": stats.sigma, "skewness": stats.skewness, "kurtosis": stats.kurtosis},
+        "summits": {"count": int(summ.count), "scale": summ.scale, "shift": summ.shift},
+    }
+    if not args.no_plot:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        png = out / f"{path.stem}.png"
+        _plot(hdc, fit, psd, fit_psd, png, title=path.name)
+        print(f"plot      {png}")
+        result["plot"] = str(png)
+    return result
+
+
+def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    ok = hdc.count > 0
+    a.loglog(hdc.lag[ok] * 1e3, hdc.cz[ok] * 1e6, ".", ms=4, label="measured $C_z$ (Eq. 7)")
+    lam = np.geomspace(hdc.lag[ok][0], hdc.lag[ok][-1], 300)
+    a.loglog(lam * 1e3, fit.hdc(lam) * 1e6, "-", label=(
+        f"Eq. 8: D = {fit.D:.3f}, ξ⊥ = {fit.xi_perp * 1e3:.2f} mm, ξ∥ = {fit.xi_par * 1e3:.2f} mm"))
+    a.axvspan(fit.lag_range[0] * 1e3, fit.lag_range[1] * 1e3, color="0.9", zorder=0,
+              label="fitted range")
+    a.set_xlabel("lag λ (mm)")
+    a.set_ylabel("$C_z$ (mm²)")
+    a.legend(fontsize=8)
+    a.set_title(f"{title}: height-difference correlation")
+    f = psd.f[1:]
+    b.loglog(f, psd.psd[1:], "-", lw=0.8, label=f"Welch PSD ({psd.n_segments} segments)")
+    b.loglog(f, fit_psd.psd(f), "-", label=f"Eq. 9 fit of the PSD: D = {fit_psd.D:.3f}")
+    b.loglog(f, fit.psd(f), "--", label="Eq. 9 with the $C_z$ descriptors")
+    b.set_xlabel("f (1/m)")
+    b.set_ylabel("S(f) (m³)")
+    b.legend(fontsize=8)
+    b.set_title("power spectral density")
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="rubbertrac", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    an = sub.add_parser("analyse", help="surface statistics and descriptors of a scan")
+    an.add_argument("scan", nargs="?", help="scan file (.dat/.txt/.csv, .npy/.npz, .x3p); "
+                    "default: the bundled CAPTIF profile")
+    an.add_argument("--dx", type=float, help="spacing in metres, for files that do not carry it")
+    an.add_argument("--detrend", default="linear", choices=["mean", "linear"],
+                    help="trend removed per profile (default: linear)")
+    an.add_argument("--nperseg", type=int, default=2048, help="Welch segment length (samples)")
+    an.add_argument("--out", default="out", help="folder for the plot (default: out/)")
+    an.add_argument("--no-plot", action="store_true", help="do not write the plot")
+    an.add_argument("--json", action="store_true", help="also print the results as JSON")
+    args = ap.parse_args(argv)
+    try:
+        result = _analyse(args)
+    except (rt.RubbertracError, FileNotFoundError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(result, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
