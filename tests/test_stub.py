@@ -1,0 +1,36 @@
+"""The hand-written stub _core.pyi matches the compiled module, name by name."""
+
+from __future__ import annotations
+
+import ast
+import inspect
+from pathlib import Path
+
+import rubbertrac_rs
+from rubbertrac_rs import _core
+
+STUB = Path(rubbertrac_rs.__file__).with_name("_core.pyi")
+
+
+def _stub_names() -> dict[str, ast.AST]:
+    tree = ast.parse(STUB.read_text())
+    return {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef | ast.ClassDef)}
+
+
+def test_stub_and_binary_define_the_same_names() -> None:
+    stub = set(_stub_names())
+    binary = {n for n in dir(_core) if not n.startswith("_")}
+    assert stub == binary, f"only in stub: {stub - binary}; only in binary: {binary - stub}"
+
+
+def test_stub_signatures_match_binary_parameters() -> None:
+    for name, node in _stub_names().items():
+        if not isinstance(node, ast.FunctionDef):
+            continue
+        sig = inspect.signature(getattr(_core, name))
+        stub_params = [a.arg for a in node.args.args + node.args.kwonlyargs]
+        assert stub_params == list(sig.parameters), name
+
+
+def test_py_typed_marker_ships() -> None:
+    assert Path(rubbertrac_rs.__file__).with_name("py.typed").exists()
