@@ -34,3 +34,14 @@ def test_stub_signatures_match_binary_parameters() -> None:
 
 def test_py_typed_marker_ships() -> None:
     assert Path(rubbertrac_rs.__file__).with_name("py.typed").exists()
+
+
+def test_every_public_name_of_the_submodules_is_exported_at_top_level() -> None:
+    import rubbertrac_rs.io
+    import rubbertrac_rs.surface
+
+    for mod in (rubbertrac_rs.io, rubbertrac_rs.surface):
+        missing = set(mod.__all__) - set(rubbertrac_rs.__all__)
+        assert not missing, f"{mod.__name__}: {missing}"
+        for name in mod.__all__:
+            assert getattr(rubbertrac_rs, name) is getattr(mod, name)

@@ -20,21 +20,59 @@ from rubbertrac_rs._core import (
     set_num_threads,
 )
 from rubbertrac_rs._data import EXAMPLES, example_path
-from rubbertrac_rs.io import *  # noqa: F403
-from rubbertrac_rs.io import __all__ as _all_io
-from rubbertrac_rs.surface import *  # noqa: F403
-from rubbertrac_rs.surface import __all__ as _all_surface
+from rubbertrac_rs.io import (
+    Scan,
+    ScanFormatError,
+    load_scan,
+    save_scan,
+)
+from rubbertrac_rs.surface import (
+    Despiked,
+    HeightDifferenceCorrelation,
+    HeightStatistics,
+    PowerSpectrum,
+    SelfAffine,
+    Summits,
+    Track,
+    despike,
+    detrend,
+    fit_self_affine,
+    fit_self_affine_psd,
+    height_difference_correlation,
+    height_distribution,
+    power_spectrum,
+    summits,
+    synthesize_profile,
+)
 
 __all__ = [
-    "EXAMPLES",
     "ConvergenceError",
+    "Despiked",
+    "EXAMPLES",
+    "HeightDifferenceCorrelation",
+    "HeightStatistics",
     "InsufficientDataError",
     "InvalidDataError",
     "InvalidParameterError",
+    "PowerSpectrum",
     "RubbertracError",
+    "Scan",
+    "ScanFormatError",
+    "SelfAffine",
+    "Summits",
+    "Track",
+    "despike",
+    "detrend",
     "example_path",
+    "fit_self_affine",
+    "fit_self_affine_psd",
     "get_num_threads",
+    "height_difference_correlation",
+    "height_distribution",
+    "load_scan",
+    "power_spectrum",
+    "save_scan",
     "set_num_threads",
-    *_all_io,
-    *_all_surface,
+    "summits",
+    "synthesize_profile",
 ]
