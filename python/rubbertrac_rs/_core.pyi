@@ -13,12 +13,13 @@ def set_num_threads(n: int) -> None: ...
 def get_num_threads() -> int: ...
 
 # surface: height-difference correlation (Eq. 7); lags in samples
+# returns (lags or None for every lag 1..=len(cz), cz, count)
 def hdc_all(
     z: NDArray[np.float64], max_lag: int
-) -> tuple[NDArray[np.uint64], NDArray[np.float64], NDArray[np.uint64]]: ...
+) -> tuple[None, NDArray[np.float64], NDArray[np.int64]]: ...
 def hdc_at(
     z: NDArray[np.float64], lags: NDArray[np.int64]
-) -> tuple[NDArray[np.uint64], NDArray[np.float64], NDArray[np.uint64]]: ...
+) -> tuple[NDArray[np.int64], NDArray[np.float64], NDArray[np.int64]]: ...
 
 # surface: power spectral density (one-sided, Parseval-normalised);
 # returns (f, psd, segments, skipped, bridged)
@@ -40,3 +41,54 @@ def psd_welch(
     max_gap: int,
     max_bridged_fraction: float,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], int, int, int]: ...
+
+# surface: self-affine fits (Eqs. 8–9) and synthesis (rubbertrac_core::surface::{fit, synth});
+# the fits return (D, xi_perp, xi_par, D_err, xi_perp_err, xi_par_err, (lo, hi) in m, n_points,
+# rms_log_residual)
+def fit_hdc(
+    lag: NDArray[np.float64],
+    cz: NDArray[np.float64],
+    count: NDArray[np.uint64],
+    dx: float,
+    lag_range: tuple[float, float] | None = None,
+) -> tuple[float, float, float, float, float, float, tuple[float, float], int, float]: ...
+def fit_psd(
+    f: NDArray[np.float64],
+    psd: NDArray[np.float64],
+    f_range: tuple[float, float] | None = None,
+) -> tuple[float, float, float, float, float, float, tuple[float, float], int, float]: ...
+
+# (c, b, x_break, covariance of (c, b, x_break), n_flat, rms_residual, "interior"|"low"|"high")
+def fit_broken_line(
+    x: NDArray[np.float64], y: NDArray[np.float64], w: NDArray[np.float64], flat_above: bool
+) -> tuple[float, float, float, list[list[float]], int, float, str]: ...
+def synthesize(
+    d: float, xi_perp: float, xi_par: float, n: int, dx: float, rows: int, seed: int, model: str
+) -> NDArray[np.float64]: ...
+def synth_psd(
+    d: float, xi_perp: float, xi_par: float, n: int, dx: float, model: str
+) -> NDArray[np.float64]: ...
+def synth_corner(d: float, xi_perp: float, xi_par: float, model: str) -> tuple[float, float]: ...
+
+# surface: height distribution, summits, preprocessing (rubbertrac_core::surface::{distribution,
+# summits, preprocess}); arrays come back flattened row-major
+# (count, mean, sigma, skewness, Pearson kurtosis)
+def height_moments(z: NDArray[np.float64]) -> tuple[int, float, float, float, float]: ...
+
+# (edges, counts, density, outside)
+def height_histogram(
+    z: NDArray[np.float64], bins: int, range: tuple[float, float] | None = None
+) -> tuple[NDArray[np.float64], NDArray[np.uint64], NDArray[np.float64], int]: ...
+
+# (heights from the mean plane, mean_plane, sigma, s, z_0, window_samples, windows, skipped)
+def summits(
+    z: NDArray[np.float64], dx: float, window: float
+) -> tuple[NDArray[np.float64], float, float, float, float, int, int, int]: ...
+
+# kind: "mean" | "polynomial" | "plane"
+def detrend(z: NDArray[np.float64], kind: str, degree: int) -> NDArray[np.float64]: ...
+
+# (z with spikes NaN, mask, removed, passes)
+def despike(
+    z: NDArray[np.float64], window: int, threshold: float, floor: float, max_passes: int
+) -> tuple[NDArray[np.float64], NDArray[np.bool_], int, int]: ...

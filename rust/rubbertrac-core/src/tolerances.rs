@@ -15,3 +15,103 @@ pub const PSD_DEFAULT_MAX_GAP: usize = 8;
 
 /// Default largest fraction of bridged samples a PSD accepts.
 pub const PSD_DEFAULT_MAX_BRIDGED_FRACTION: f64 = 0.1;
+
+/// A set of heights is *constant* — σ, skewness and kurtosis undefined, no roughness to fit —
+/// when σ ≤ this × max |z| (rounding of the mean leaves σ ~ 1e-16 · |z| on exactly equal heights).
+pub const CONSTANT_PROFILE_RTOL: f64 = 1e-12;
+
+/// A summit window (MODEL.md §1, [`crate::surface::summits`]) yields a summit only when at least
+/// this fraction of its samples is finite; sparser windows (mostly dropout) are skipped.
+pub const SUMMIT_MIN_FINITE_FRACTION: f64 = 0.5;
+
+/// Consistency factor of the MAD for a Gaussian: σ = MAD / Φ⁻¹(3/4) = 1.4826 · MAD.
+pub const MAD_TO_SIGMA: f64 = 1.482_602_218_505_602;
+
+/// Consistency factor of the mean absolute deviation for a Gaussian: σ = √(π/2) · E|z − median|,
+/// the fallback robust scale of [`crate::surface::preprocess::despike`] when the MAD is 0.
+pub const MEAN_ABS_DEV_TO_SIGMA: f64 = 1.253_314_137_315_500_3;
+
+/// Default window of [`crate::surface::preprocess::despike`], in finite samples (odd). It must be
+/// more than twice as long as the longest artefact to remove: the out-of-range plateaus of the
+/// CAPTIF laser profiles span up to ~170 finite samples (0.0375 mm each).
+pub const DESPIKE_WINDOW: usize = 401;
+
+/// Default threshold k of [`crate::surface::preprocess::despike`], in robust standard deviations.
+pub const DESPIKE_THRESHOLD: f64 = 6.0;
+
+/// Default floor f of [`crate::surface::preprocess::despike`]: the local robust scale is never
+/// taken below f × the row's robust scale (so flat stretches do not flag their noise).
+pub const DESPIKE_FLOOR: f64 = 0.5;
+
+/// Default maximum number of passes of [`crate::surface::preprocess::despike`] (each pass re-runs
+/// the filter on the points the previous passes kept; it stops early when a pass removes none).
+pub const DESPIKE_MAX_PASSES: usize = 5;
+
+/// Largest polynomial degree [`crate::surface::preprocess::detrend`] accepts: the Legendre Gram
+/// matrix of a full row is well conditioned far beyond, but higher degrees are not detrending.
+pub const DETREND_MAX_DEGREE: usize = 32;
+
+/// Iteration cap of the Brent minimisation of the break in the self-affine fits (the bracket
+/// shrinks by at least the golden ratio every two steps, so 200 is never reached in practice).
+pub const FIT_BREAK_MAX_ITER: usize = 200;
+
+/// First lag of the default range of the Eq. 8 fit, in samples: λ ≥ 3·dx. The first lags carry
+/// the sensor noise (a constant 2σ_n² on C_z, relatively largest where C_z is smallest) and the
+/// scanner's low-pass filtering; the PSD fit's default upper frequency, 2/3 of the Nyquist
+/// frequency, is the same wavelength.
+pub const FIT_HDC_FIRST_LAG_SAMPLES: f64 = 3.0;
+
+/// Last lag of the default range of the Eq. 8 fit, as a fraction of the profile length L
+/// (MODEL.md §1: C_z at lags > L/10 rests on few independent pairs).
+pub const FIT_HDC_MAX_LAG_FRACTION: f64 = 0.1;
+
+/// Density of the log-spaced points the self-affine fits use: an all-lag C_z is thinned to the
+/// lag nearest each of this many log-uniform grid points per decade (uniform weights), a PSD is
+/// averaged in bins of this many per decade.
+pub const FIT_POINTS_PER_DECADE: f64 = 20.0;
+
+/// Fewest points on each segment of the broken line for its three parameters to count as
+/// determined; with fewer on the flat (sloped) side the fit reports ξ∥ (D) as not determined.
+pub const FIT_MIN_SEGMENT_POINTS: usize = 3;
+
+/// Fewest spectral values averaged in one log bin of the PSD fit (narrower bins at the lowest
+/// frequencies are merged with the next): the log of a mean of n periodogram values is biased by
+/// about −1/(2n) (−γ = −0.58 for n = 1).
+pub const FIT_PSD_MIN_BIN_VALUES: usize = 4;
+
+/// C_z values (m²) at or below this are not roughness: an rms height difference below 1 pm is
+/// the rounding noise of the FFT sums of a constant profile (measured: ≤ 1e-30 m² for 10⁵
+/// constant heights of 123 m).
+pub const FIT_HDC_MIN_CZ: f64 = 1e-24;
+
+/// Relative slack when comparing lags or frequencies with the bounds of a fit range (a lag k·dx
+/// computed in floating point may miss a bound typed as a multiple of dx by an ulp).
+pub const FIT_RANGE_SLACK: f64 = 1e-9;
+
+/// A fitted slope within this many (Gauss–Newton) standard errors of zero is a plateau with
+/// noise, not a power law: the self-affine fits then report D as not determined.
+pub const FIT_MIN_SLOPE_SIGNIFICANCE: f64 = 3.0;
+
+/// Cap of the local robust scale in [`crate::surface::preprocess::despike`], as a multiple of
+/// the row's robust σ: a cluster of spikes that fills ~40 % of its windows inflates their MAD
+/// 2–4-fold and would hide itself without it (measured on CAPTIF); rougher stretches of road
+/// keep a threshold of up to k × this × σ.
+pub const DESPIKE_SCALE_CAP: f64 = 2.0;
+
+/// Real FFT lengths L from which a single profile is transformed by the parallel
+/// [`crate::fft::LongRealFft`] instead of realfft on one core (measured on 2 cores: below this
+/// the fork-join and the strided column pass cost more than the second core saves).
+pub const LONG_FFT_MIN_LEN: usize = 1 << 17;
+
+/// Adjacent columns gathered into one contiguous block by the column pass of
+/// [`crate::fft::LongRealFft`] (each strided row access then reads this many complex values,
+/// 16 bytes each; the block of n1 ≈ √n rows stays within the L2 cache).
+pub const FFT_COLUMN_BLOCK: usize = 16;
+
+/// Side of the square tiles (in complex values) in which [`crate::fft::LongRealFft`] converts
+/// between natural order and its permuted layout (a tile of 32 × 32 values is 16 KB, in L1).
+pub const FFT_TILE: usize = 32;
+
+/// Most bins [`crate::surface::distribution::histogram`] accepts (a guard against allocating
+/// gigabytes for a typo; 2²⁶ bins is far beyond any resolvable density).
+pub const HISTOGRAM_MAX_BINS: usize = 1 << 26;

@@ -8,8 +8,7 @@ use crate::errors::{to_py, InvalidDataError};
 
 /// A contiguous float64 array as a slice; the Python layer converts other layouts once.
 pub fn slice1<'a>(name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
-    a.as_slice()
-        .map_err(|_| InvalidDataError::new_err(format!("{name}: array must be C-contiguous float64")))
+    a.as_slice().map_err(|_| InvalidDataError::new_err(format!("{name}: array must be C-contiguous float64")))
 }
 
 /// A 1-D (one profile) or 2-D (rows are profiles) C-contiguous float64 array as [`Profiles`].

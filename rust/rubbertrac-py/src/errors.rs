@@ -5,11 +5,36 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rubbertrac_core::Error;
 
-create_exception!(_core, RubbertracError, PyValueError, "Base of every error rubbertrac_rs raises for bad input or failed numerics; a ValueError.");
-create_exception!(_core, InvalidParameterError, RubbertracError, "A scalar argument lies outside its domain (dx <= 0, D outside (2, 3), ...).");
-create_exception!(_core, InvalidDataError, RubbertracError, "Array data are unusable: empty, wrong shape or dtype, non-finite where finite values are needed.");
-create_exception!(_core, InsufficientDataError, RubbertracError, "The data are valid but too few or too smooth for the statistic asked for.");
-create_exception!(_core, ConvergenceError, RubbertracError, "An iterative method did not reach its tolerance.");
+create_exception!(
+    _core,
+    RubbertracError,
+    PyValueError,
+    "Base of every error rubbertrac_rs raises for bad input or failed numerics; a ValueError."
+);
+create_exception!(
+    _core,
+    InvalidParameterError,
+    RubbertracError,
+    "A scalar argument lies outside its domain (dx <= 0, D outside (2, 3), ...)."
+);
+create_exception!(
+    _core,
+    InvalidDataError,
+    RubbertracError,
+    "Array data are unusable: empty, wrong shape or dtype, non-finite where finite values are needed."
+);
+create_exception!(
+    _core,
+    InsufficientDataError,
+    RubbertracError,
+    "The data are valid but too few or too smooth for the statistic asked for."
+);
+create_exception!(
+    _core,
+    ConvergenceError,
+    RubbertracError,
+    "An iterative method did not reach its tolerance."
+);
 
 /// Maps a core error to its Python exception; the message names the argument and the value.
 pub fn to_py(e: Error) -> PyErr {

@@ -210,8 +210,12 @@ fn averaged(
     let w2: f64 = w.iter().map(|v| v * v).sum();
     let nfreq = nperseg / 2 + 1;
     parallel::install(|| {
-        let rows: Vec<BridgedRow> =
-            z.iter_rows().collect::<Vec<_>>().par_iter().map(|r| BridgedRow::new(r, policy.max_gap)).collect();
+        let rows: Vec<BridgedRow> = z
+            .iter_rows()
+            .collect::<Vec<_>>()
+            .par_iter()
+            .map(|r| BridgedRow::new(r, policy.max_gap))
+            .collect();
         let starts: Vec<usize> = (0..=(z.cols() - nperseg)).step_by(step).collect();
         let jobs: Vec<(usize, usize)> =
             (0..rows.len()).flat_map(|r| starts.iter().map(move |&s| (r, s))).collect();
@@ -305,7 +309,13 @@ fn averaged(
 ///
 /// # Errors
 /// `dx` not > 0; a row with an unbridgeable dropout gap; too many bridged samples.
-pub fn periodogram(z: Profiles, dx: f64, window: Window, trend: Detrend, policy: DropoutPolicy) -> Result<Psd> {
+pub fn periodogram(
+    z: Profiles,
+    dx: f64,
+    window: Window,
+    trend: Detrend,
+    policy: DropoutPolicy,
+) -> Result<Psd> {
     averaged(z, dx, z.cols(), 0, window, trend, policy, true)
 }
 
@@ -351,12 +361,14 @@ mod tests {
         z[50] = f64::NAN;
         z[51] = f64::NAN;
         let pol = DropoutPolicy { max_gap: 2, max_bridged_fraction: 0.5 };
-        let s = periodogram(Profiles::single("z", &z).unwrap(), 1.0, Window::Hann, Detrend::Mean, pol).unwrap();
+        let s =
+            periodogram(Profiles::single("z", &z).unwrap(), 1.0, Window::Hann, Detrend::Mean, pol).unwrap();
         assert_eq!(s.bridged, 2);
         z[52] = f64::NAN;
         let e = periodogram(Profiles::single("z", &z).unwrap(), 1.0, Window::Hann, Detrend::Mean, pol);
         assert!(matches!(e, Err(Error::InsufficientData { .. })));
-        let w = welch(Profiles::single("z", &z).unwrap(), 1.0, 40, 20, Window::Hann, Detrend::Mean, pol).unwrap();
+        let w =
+            welch(Profiles::single("z", &z).unwrap(), 1.0, 40, 20, Window::Hann, Detrend::Mean, pol).unwrap();
         assert!(w.skipped > 0 && w.segments > 0);
     }
 }

@@ -1,1 +1,338 @@
-//! (in progress)
+//! Synthesis of random self-affine tracks whose statistics follow Eqs. 8–9.
+//!
+//! # Spectral synthesis
+//!
+//! A profile of n points at spacing dx is the inverse real FFT of independent Gaussian Fourier
+//! coefficients with the one-sided PSD S(f) of a [`SelfAffineSpectrum`], sampled at the
+//! frequencies f_m = m Δf, Δf = 1/(n dx):
+//!
+//! ```text
+//! z_j = Σ_{m=0}^{n−1} X_m e^{2πi mj/n},  X_{n−m} = conj(X_m),
+//! X_0 = 0,  X_m = sqrt(S(f_m) Δf / 4) (g + i g′) for 0 < m < n/2,  X_{n/2} = sqrt(S(f_{n/2}) Δf) g
+//! ```
+//!
+//! with g, g′ independent standard normals, so that E[z_j²] = Σ_{m≥1} S(f_m) Δf (Parseval, the
+//! convention of the periodogram S_m = 2|Z_m|² dx/n) and the track has zero mean exactly. The
+//! track is periodic, hence stationary, and its expected height-difference correlation is exact:
+//!
+//! ```text
+//! E[C_z(k dx)] = 2 Σ_{m=1}^{⌊n/2⌋} S(f_m) Δf (1 − cos(2π m k / n))
+//! ```
+//!
+//! # Random streams
+//!
+//! Row r of a scan uses the xoshiro256++ generator seeded by `seed_from_u64(seed)` and advanced
+//! by r jumps of 2¹²⁸ steps: the rows are non-overlapping streams, the result does not depend on
+//! the number of threads, and row 0 of any scan is the single profile of the same seed.
+
+use rand::{RngExt, SeedableRng};
+use rand_distr::StandardNormal;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rayon::prelude::*;
+use realfft::num_complex::Complex;
+use realfft::RealFftPlanner;
+use std::f64::consts::PI;
+
+use crate::error::{check_fractal_dimension, check_positive, Error, Result};
+use crate::parallel;
+
+/// The shape of the synthesis spectrum.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpectrumModel {
+    /// A PSD of the shape of Eq. 9, A for f ≤ f_c and A (f/f_c)^(−β) above (β = 7 − 2D =
+    /// 2H + 1, H = 3 − D), with A and f_c chosen so that C_z has exactly the two asymptotes of
+    /// Eq. 8: C_z ≈ ξ⊥² (λ/ξ∥)^(2H) for λ → 0 and the plateau ξ⊥² (variance ξ⊥²/2) for λ → ∞.
+    ///
+    /// C_z(λ) = 2∫S(f)(1 − cos 2πfλ) df. For λ → 0 the power law dominates:
+    /// C_z ≈ 2 A f_c^β (2πλ)^(2H) c_β with c_β = ∫₀^∞ u^(−β)(1 − cos u) du
+    /// = π / (2 Γ(β) sin(π(β − 1)/2)) ([`cz_power_law_integral`]); the variance is
+    /// A f_c β/(β − 1). Hence A f_c = ξ⊥² H/(2H + 1) and
+    /// f_c = (1/(2π ξ∥)) [(2H + 1)/(2H c_β)]^(1/(2H)) (≈ 0.18/ξ∥ at D = 2.35).
+    Eq8,
+    /// The PSD of Eq. 9 as printed: k for f ≤ f_min = 1/ξ∥, k (f/f_min)^(2D−7) above, topothesy
+    /// k = (3 − D) ξ⊥² ξ∥. Its variance is not ξ⊥²/2: on an infinitely long track the
+    /// power-law part contributes k f_min/(β − 1) = ξ⊥²/2 and the plateau adds
+    /// k f_min = (3 − D) ξ⊥² (Eqs. 8 and 9 agree on the exponent and the variance of the
+    /// power-law part, not on the small-λ prefactor; MODEL.md §1).
+    Eq9,
+}
+
+/// A self-affine one-sided PSD with a flat part below a corner frequency and a power law of
+/// exponent −β = 2D − 7 above it (Eq. 9's shape).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SelfAffineSpectrum {
+    /// Fractal dimension D in (2, 3).
+    pub d: f64,
+    /// ξ⊥ (m).
+    pub xi_perp: f64,
+    /// ξ∥ (m).
+    pub xi_par: f64,
+    /// Which spectrum.
+    pub model: SpectrumModel,
+    level: f64,
+    corner: f64,
+}
+
+/// c_β = ∫₀^∞ u^(−β)(1 − cos u) du = π / (2 Γ(β) sin(π(β − 1)/2)), for 1 < β < 3: the constant
+/// of the small-lag power law of C_z for a PSD ∝ f^(−β).
+///
+/// # Errors
+/// β outside (1, 3), where the integral diverges.
+pub fn cz_power_law_integral(beta: f64) -> Result<f64> {
+    if !(beta.is_finite() && beta > 1.0 && beta < 3.0) {
+        return Err(Error::parameter("beta", beta, "in (1, 3)"));
+    }
+    Ok(PI / (2.0 * gamma(beta) * (PI * (beta - 1.0) / 2.0).sin()))
+}
+
+/// Γ(x) for x > 0 by the Lanczos approximation (g = 7, 9 terms; relative error ~1e-15).
+fn gamma(x: f64) -> f64 {
+    // The standard published coefficients, kept at full printed precision.
+    #[allow(clippy::excessive_precision)]
+    const COEF: [f64; 9] = [
+        0.999_999_999_999_809_93,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_13,
+        -176.615_029_162_140_59,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_571_6e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if x < 0.5 {
+        return PI / ((PI * x).sin() * gamma(1.0 - x));
+    }
+    let x = x - 1.0;
+    let mut a = COEF[0];
+    let t = x + 7.5;
+    for (i, &c) in COEF.iter().enumerate().skip(1) {
+        a += c / (x + i as f64);
+    }
+    (2.0 * PI).sqrt() * t.powf(x + 0.5) * (-t).exp() * a
+}
+
+impl SelfAffineSpectrum {
+    /// The spectrum of `model` for D in (2, 3), ξ⊥ > 0, ξ∥ > 0 (metres).
+    ///
+    /// # Errors
+    /// A parameter outside its domain.
+    pub fn new(d: f64, xi_perp: f64, xi_par: f64, model: SpectrumModel) -> Result<Self> {
+        check_fractal_dimension("D", d)?;
+        check_positive("xi_perp", xi_perp)?;
+        check_positive("xi_par", xi_par)?;
+        let h = 3.0 - d;
+        let (level, corner) = match model {
+            SpectrumModel::Eq9 => ((3.0 - d) * xi_perp * xi_perp * xi_par, 1.0 / xi_par),
+            SpectrumModel::Eq8 => {
+                let c_beta = cz_power_law_integral(2.0 * h + 1.0)?;
+                let fc = ((2.0 * h + 1.0) / (2.0 * h * c_beta)).powf(1.0 / (2.0 * h)) / (2.0 * PI * xi_par);
+                (xi_perp * xi_perp * h / ((2.0 * h + 1.0) * fc), fc)
+            }
+        };
+        if !(level.is_finite() && level > 0.0 && corner.is_finite() && corner > 0.0) {
+            return Err(Error::parameter(
+                "xi_perp, xi_par",
+                format!("({xi_perp}, {xi_par})"),
+                "lengths whose spectrum level and corner are finite",
+            ));
+        }
+        Ok(SelfAffineSpectrum { d, xi_perp, xi_par, model, level, corner })
+    }
+
+    /// The flat level of the PSD (m³): k for [`SpectrumModel::Eq9`], A for Eq8.
+    pub fn level(&self) -> f64 {
+        self.level
+    }
+
+    /// The corner frequency (1/m): f_min = 1/ξ∥ for Eq9, f_c for Eq8.
+    pub fn corner(&self) -> f64 {
+        self.corner
+    }
+
+    /// The one-sided PSD S(f) (m³) at f ≥ 0 (cycles/m): level for f ≤ corner, level
+    /// (f/corner)^(2D−7) above.
+    pub fn psd(&self, f: f64) -> f64 {
+        if f <= self.corner {
+            self.level
+        } else {
+            self.level * (f / self.corner).powf(2.0 * self.d - 7.0)
+        }
+    }
+
+    /// The discrete spectrum of an n-point track at spacing dx: S(f_m) at f_m = m/(n dx) for
+    /// m = 0..=n/2, with S_0 = 0 (the synthesised track has zero mean).
+    ///
+    /// # Errors
+    /// n < 2, dx not finite and > 0.
+    pub fn discrete_psd(&self, n: usize, dx: f64) -> Result<Vec<f64>> {
+        check_length(n)?;
+        check_positive("dx", dx)?;
+        let df = 1.0 / (n as f64 * dx);
+        Ok((0..=n / 2).map(|m| if m == 0 { 0.0 } else { self.psd(m as f64 * df) }).collect())
+    }
+}
+
+fn check_length(n: usize) -> Result<()> {
+    if n < 2 {
+        return Err(Error::parameter("n", n, ">= 2"));
+    }
+    Ok(())
+}
+
+/// `rows` random tracks of `n` points at spacing `dx` with the spectrum `spec`, row-major.
+///
+/// See the module documentation for the construction and the random streams; rows are
+/// synthesised in parallel on the crate's pool.
+///
+/// # Errors
+/// n < 2, rows = 0, dx not finite and > 0, rows·n overflowing memory sizes.
+pub fn synthesize(spec: &SelfAffineSpectrum, n: usize, dx: f64, rows: usize, seed: u64) -> Result<Vec<f64>> {
+    check_length(n)?;
+    check_positive("dx", dx)?;
+    if rows == 0 {
+        return Err(Error::parameter("rows", rows, ">= 1"));
+    }
+    let total = rows.checked_mul(n).filter(|&t| t <= isize::MAX as usize / 8).ok_or_else(|| {
+        Error::parameter("rows·n", format!("{rows}·{n}"), "an array size that fits in memory")
+    })?;
+    let df = 1.0 / (n as f64 * dx);
+    let s = spec.discrete_psd(n, dx)?;
+    let nyquist = if n % 2 == 0 { Some(n / 2) } else { None };
+    let amp: Vec<f64> = s
+        .iter()
+        .enumerate()
+        .map(|(m, &v)| if Some(m) == nyquist { (v * df).sqrt() } else { (v * df / 4.0).sqrt() })
+        .collect();
+
+    let mut streams = Vec::with_capacity(rows);
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    for _ in 0..rows {
+        streams.push(rng.clone());
+        rng.jump();
+    }
+    let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(n);
+    let mut out = vec![0.0; total];
+    let status: Result<()> = parallel::install(|| {
+        out.par_chunks_mut(n).zip(streams.into_par_iter()).try_for_each_init(
+            || (plan.make_input_vec(), plan.make_scratch_vec()),
+            |(spectrum, scratch), (row, mut rng)| {
+                spectrum[0] = Complex::new(0.0, 0.0);
+                for (m, x) in spectrum.iter_mut().enumerate().skip(1) {
+                    let a = amp[m];
+                    *x = if Some(m) == nyquist {
+                        Complex::new(a * rng.sample::<f64, _>(StandardNormal), 0.0)
+                    } else {
+                        let re: f64 = rng.sample(StandardNormal);
+                        let im: f64 = rng.sample(StandardNormal);
+                        Complex::new(a * re, a * im)
+                    };
+                }
+                plan.process_with_scratch(spectrum, row, scratch)
+                    .map_err(|e| Error::NoConvergence { method: "inverse real FFT", reason: e.to_string() })
+            },
+        )
+    });
+    status?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gamma_matches_known_values() {
+        let cases =
+            [(0.5, PI.sqrt()), (1.0, 1.0), (2.0, 1.0), (3.0, 2.0), (1.5, PI.sqrt() / 2.0), (5.0, 24.0)];
+        for (x, g) in cases {
+            assert!((gamma(x) / g - 1.0).abs() < 1e-13, "Γ({x}) = {} vs {g}", gamma(x));
+        }
+        // Γ(x + 1) = x Γ(x) across (1, 3).
+        for i in 1..40 {
+            let x = 1.0 + i as f64 * 0.05;
+            assert!((gamma(x + 1.0) / (x * gamma(x)) - 1.0).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn c_beta_at_two_is_half_pi() {
+        assert!((cz_power_law_integral(2.0).unwrap() - PI / 2.0).abs() < 1e-14);
+        assert!(cz_power_law_integral(3.0).is_err() && cz_power_law_integral(1.0).is_err());
+    }
+
+    #[test]
+    fn eq8_spectrum_has_the_variance_of_eq8() {
+        // Variance A f_c β/(β − 1) = ξ⊥²/2, and the corner ≈ 0.18/ξ∥ at D = 2.35.
+        let s = SelfAffineSpectrum::new(2.35, 1.18e-3, 4.2e-3, SpectrumModel::Eq8).unwrap();
+        let beta = 7.0 - 2.0 * 2.35;
+        let var = s.level() * s.corner() * beta / (beta - 1.0);
+        assert!((var / (1.18e-3f64.powi(2) / 2.0) - 1.0).abs() < 1e-12);
+        assert!((s.corner() * 4.2e-3 - 0.18).abs() < 0.005, "{}", s.corner() * 4.2e-3);
+        let k = SelfAffineSpectrum::new(2.35, 1.18e-3, 4.2e-3, SpectrumModel::Eq9).unwrap();
+        assert!((k.level() - 0.65 * 1.18e-3f64.powi(2) * 4.2e-3).abs() < 1e-20);
+    }
+
+    #[test]
+    fn synthesis_matches_a_direct_inverse_dft() {
+        // Same coefficients through a naive DFT: the realfft convention is x_j = Σ X_m e^{+2πimj/n}.
+        for n in [16usize, 17] {
+            let spec = SelfAffineSpectrum::new(2.3, 1e-3, 1e-2, SpectrumModel::Eq9).unwrap();
+            let z = synthesize(&spec, n, 1e-3, 1, 7).unwrap();
+            let df = 1.0 / (n as f64 * 1e-3);
+            let s = spec.discrete_psd(n, 1e-3).unwrap();
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
+            let mut x = vec![Complex::new(0.0, 0.0); n / 2 + 1];
+            for (m, xm) in x.iter_mut().enumerate().skip(1) {
+                if n % 2 == 0 && m == n / 2 {
+                    *xm = Complex::new((s[m] * df).sqrt() * rng.sample::<f64, _>(StandardNormal), 0.0);
+                } else {
+                    let a = (s[m] * df / 4.0).sqrt();
+                    let re: f64 = rng.sample(StandardNormal);
+                    let im: f64 = rng.sample(StandardNormal);
+                    *xm = Complex::new(a * re, a * im);
+                }
+            }
+            for (j, &zj) in z.iter().enumerate() {
+                let mut v = 0.0;
+                for (m, xm) in x.iter().enumerate() {
+                    let ph = 2.0 * PI * (m * j) as f64 / n as f64;
+                    let term = xm * Complex::new(ph.cos(), ph.sin());
+                    let mult = if m == 0 || (n % 2 == 0 && m == n / 2) { 1.0 } else { 2.0 };
+                    v += mult * term.re;
+                }
+                assert!((v - zj).abs() < 1e-12 * s[1].sqrt().max(1e-30), "n={n} j={j}: {v} vs {zj}");
+            }
+        }
+    }
+
+    #[test]
+    fn rows_are_independent_of_threads_and_row0_is_the_single_profile() {
+        let spec = SelfAffineSpectrum::new(2.4, 1e-3, 4e-3, SpectrumModel::Eq8).unwrap();
+        let a = synthesize(&spec, 1000, 4e-5, 5, 42).unwrap();
+        let one = synthesize(&spec, 1000, 4e-5, 1, 42).unwrap();
+        assert_eq!(&a[..1000], &one[..]);
+        let b = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| synthesize(&spec, 1000, 4e-5, 5, 42).unwrap());
+        assert_eq!(a, b);
+        assert_ne!(&a[..1000], &a[1000..2000]);
+        let mean = a.iter().sum::<f64>() / a.len() as f64;
+        assert!(mean.abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_parameters_are_errors() {
+        let m = SpectrumModel::Eq8;
+        assert!(SelfAffineSpectrum::new(3.0, 1.0, 1.0, m).is_err());
+        assert!(SelfAffineSpectrum::new(2.5, 0.0, 1.0, m).is_err());
+        assert!(SelfAffineSpectrum::new(2.5, 1.0, f64::NAN, m).is_err());
+        let s = SelfAffineSpectrum::new(2.5, 1.0, 1.0, m).unwrap();
+        assert!(synthesize(&s, 1, 1.0, 1, 0).is_err());
+        assert!(synthesize(&s, 10, 0.0, 1, 0).is_err());
+        assert!(synthesize(&s, 10, 1.0, 0, 0).is_err());
+        assert!(synthesize(&s, usize::MAX, 1.0, 2, 0).is_err());
+    }
+}

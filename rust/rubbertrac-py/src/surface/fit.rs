@@ -1,7 +1,141 @@
-//! (in progress)
+//! Binding of `rubbertrac_core::surface::{fit, synth}`: self-affine fits (Eqs. 8–9) and the
+//! synthesis of self-affine tracks.
 
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::prelude::*;
+use rubbertrac_core::surface::fit::{self, Plateau, SelfAffineFit};
+use rubbertrac_core::surface::synth::{self, SelfAffineSpectrum, SpectrumModel};
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+use crate::arrays::slice1;
+use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
+
+/// (D, xi_perp, xi_par, D_err, xi_perp_err, xi_par_err, (lo, hi), n_points, rms_log_residual).
+type FitTuple = (f64, f64, f64, f64, f64, f64, (f64, f64), usize, f64);
+
+fn fit_tuple(f: SelfAffineFit) -> FitTuple {
+    (f.d, f.xi_perp, f.xi_par, f.d_err, f.xi_perp_err, f.xi_par_err, f.range, f.n_points, f.rms_log_residual)
+}
+
+/// Eq. 8 fit of a C_z: lag (m), cz (m², NaN allowed), count (pairs), dx (m), optional lag range.
+#[pyfunction]
+#[pyo3(signature = (lag, cz, count, dx, lag_range=None))]
+fn fit_hdc<'py>(
+    py: Python<'py>,
+    lag: PyReadonlyArray1<'py, f64>,
+    cz: PyReadonlyArray1<'py, f64>,
+    count: PyReadonlyArray1<'py, u64>,
+    dx: f64,
+    lag_range: Option<(f64, f64)>,
+) -> PyResult<FitTuple> {
+    let (lag, cz) = (slice1("lag", &lag)?, slice1("cz", &cz)?);
+    let count = count
+        .as_slice()
+        .map_err(|_| InvalidDataError::new_err("count: array must be C-contiguous uint64"))?;
+    let fit = py.detach(|| fit::fit_hdc(lag, cz, count, dx, lag_range)).map_err(to_py)?;
+    Ok(fit_tuple(fit))
+}
+
+/// Eq. 9 fit of a one-sided PSD: f (1/m, increasing), psd (m³), optional frequency range.
+#[pyfunction]
+#[pyo3(signature = (f, psd, f_range=None))]
+fn fit_psd<'py>(
+    py: Python<'py>,
+    f: PyReadonlyArray1<'py, f64>,
+    psd: PyReadonlyArray1<'py, f64>,
+    f_range: Option<(f64, f64)>,
+) -> PyResult<FitTuple> {
+    let (f, s) = (slice1("f", &f)?, slice1("psd", &psd)?);
+    let fit = py.detach(|| fit::fit_psd(f, s, f_range)).map_err(to_py)?;
+    Ok(fit_tuple(fit))
+}
+
+/// (c, b, x_break, covariance, n_flat, rms_residual, break_at).
+type LineTuple = (f64, f64, f64, [[f64; 3]; 3], usize, f64, &'static str);
+
+/// The broken-line least squares behind both fits: (c, b, x_break, covariance 3×3, n_flat,
+/// rms_residual, break_at) with break_at "interior", "low" or "high".
+#[pyfunction]
+fn fit_broken_line<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArray1<'py, f64>,
+    y: PyReadonlyArray1<'py, f64>,
+    w: PyReadonlyArray1<'py, f64>,
+    flat_above: bool,
+) -> PyResult<LineTuple> {
+    let (x, y, w) = (slice1("x", &x)?, slice1("y", &y)?, slice1("w", &w)?);
+    let plateau = if flat_above { Plateau::AboveBreak } else { Plateau::BelowBreak };
+    let l = py.detach(|| fit::fit_broken_line(x, y, w, plateau)).map_err(to_py)?;
+    let at = match l.break_at {
+        fit::BreakAt::Interior => "interior",
+        fit::BreakAt::LowEnd => "low",
+        fit::BreakAt::HighEnd => "high",
+    };
+    Ok((l.c, l.b, l.x_break, l.covariance, l.n_flat, l.rms_residual, at))
+}
+
+fn spectrum(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<SelfAffineSpectrum> {
+    let model = match model {
+        "eq8" => SpectrumModel::Eq8,
+        "eq9" => SpectrumModel::Eq9,
+        other => {
+            return Err(InvalidParameterError::new_err(format!(
+                "model must be 'eq8' or 'eq9', got {other:?}"
+            )))
+        }
+    };
+    SelfAffineSpectrum::new(d, xi_perp, xi_par, model).map_err(to_py)
+}
+
+/// `rows × n` self-affine heights (m) by spectral synthesis, seeded.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn synthesize<'py>(
+    py: Python<'py>,
+    d: f64,
+    xi_perp: f64,
+    xi_par: f64,
+    n: usize,
+    dx: f64,
+    rows: usize,
+    seed: u64,
+    model: &str,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let spec = spectrum(d, xi_perp, xi_par, model)?;
+    let z = py.detach(|| synth::synthesize(&spec, n, dx, rows, seed)).map_err(to_py)?;
+    let a = Array2::from_shape_vec((rows, n), z)
+        .map_err(|e| InvalidParameterError::new_err(format!("rows, n: {e}")))?;
+    Ok(a.into_pyarray(py))
+}
+
+/// The discrete one-sided PSD (m³) of the synthesis at f_m = m/(n dx), m = 0..=n/2 (S_0 = 0).
+#[pyfunction]
+fn synth_psd<'py>(
+    py: Python<'py>,
+    d: f64,
+    xi_perp: f64,
+    xi_par: f64,
+    n: usize,
+    dx: f64,
+    model: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let spec = spectrum(d, xi_perp, xi_par, model)?;
+    Ok(spec.discrete_psd(n, dx).map_err(to_py)?.into_pyarray(py))
+}
+
+/// (level, corner) of the synthesis spectrum: (k, 1/ξ∥) for "eq9", (A, f_c) for "eq8".
+#[pyfunction]
+fn synth_corner(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<(f64, f64)> {
+    let spec = spectrum(d, xi_perp, xi_par, model)?;
+    Ok((spec.level(), spec.corner()))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(fit_hdc, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_psd, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_broken_line, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesize, m)?)?;
+    m.add_function(wrap_pyfunction!(synth_psd, m)?)?;
+    m.add_function(wrap_pyfunction!(synth_corner, m)?)?;
     Ok(())
 }

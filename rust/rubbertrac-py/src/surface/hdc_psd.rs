@@ -24,7 +24,11 @@ fn hdc_arrays<'py>(py: Python<'py>, h: hdc::Hdc) -> HdcArrays<'py> {
 
 /// (None, cz, count) at every lag 1..=max_lag (samples), Eq. 7 by FFT.
 #[pyfunction]
-fn hdc_all<'py>(py: Python<'py>, z: PyReadonlyArrayDyn<'py, f64>, max_lag: usize) -> PyResult<HdcArrays<'py>> {
+fn hdc_all<'py>(
+    py: Python<'py>,
+    z: PyReadonlyArrayDyn<'py, f64>,
+    max_lag: usize,
+) -> PyResult<HdcArrays<'py>> {
     let p = profiles("z", &z)?;
     let h = py.detach(|| hdc::height_difference_correlation(p, max_lag)).map_err(to_py)?;
     Ok(hdc_arrays(py, h))
@@ -41,7 +45,10 @@ fn hdc_at<'py>(
     let lags: Vec<usize> = lags
         .as_array()
         .iter()
-        .map(|&k| usize::try_from(k).map_err(|_| InvalidParameterError::new_err(format!("lags must be >= 1, got {k}"))))
+        .map(|&k| {
+            usize::try_from(k)
+                .map_err(|_| InvalidParameterError::new_err(format!("lags must be >= 1, got {k}")))
+        })
         .collect::<PyResult<_>>()?;
     let h = py.detach(|| hdc::height_difference_correlation_at(p, &lags)).map_err(to_py)?;
     Ok(hdc_arrays(py, h))
