@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import functools
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,7 +23,7 @@ from hypothesis import strategies as st
 from numpy.typing import NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
-from scipy import optimize
+from scipy import integrate, optimize, special
 
 N = 2**16
 ROWS = 4
@@ -192,6 +193,223 @@ def test_expected_cz_fft_matches_the_cosine_sum():
         m = np.arange(s.size)
         direct = [2 * np.sum(s / (n_ * dx) * (1 - np.cos(2 * np.pi * m * kk / n_))) for kk in k]
         np.testing.assert_allclose(expected_cz(s, n_, dx, k), direct, rtol=1e-10)
+
+
+# --- the C_z implied by Eq. 9 (model="eq9") ----------------------------------------------
+
+
+def tail_integral_reference(beta: float, a: float) -> float:
+    """I_β(a) = ∫₁^∞ u^(−β)(1 − cos au) du by SciPy, independently of the Rust methods.
+
+    With t = a u, I_β(a) = a^(β−1) ∫_a^∞ t^(−β)(1 − cos t) dt, split at the finite point
+    T = 2π·max(1, ⌈a/2π⌉): the head on [a, T] (for a < 1 as QAWS [0, T] − QAWS [0, a] of the
+    smooth (1 − cos t)/t² with the algebraic weight t^(2−β)), the tail as
+    ∫_T^∞ t^(−β) dt − ∫_T^∞ t^(−β) cos t dt (QAWF). Its own error, judged by the agreement of
+    two variants and of the two Rust methods: ≤ 1e-14 relative for a ≤ 1e4, ~1e-11 at 1e5–1e6
+    (QAWF's absolute tolerance; it warns that the cycle series converges slowly).
+    """
+
+    def g(t: float) -> float:
+        return 0.5 if t == 0 else 2 * math.sin(t / 2) ** 2 / t**2
+
+    t_split = 2 * math.pi * max(1, math.ceil(a / (2 * math.pi)))
+    alg = {"weight": "alg", "wvar": (2 - beta, 0), "epsabs": 0, "epsrel": 2e-14, "limit": 200}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", integrate.IntegrationWarning)
+        if a < 1:
+            head = integrate.quad(g, 0, t_split, **alg)[0] - integrate.quad(g, 0, a, **alg)[0]
+        else:
+            head = integrate.quad(
+                lambda t: t**-beta * (1 - math.cos(t)), a, t_split, epsabs=0, epsrel=2e-14,
+                limit=200,
+            )[0]  # fmt: skip
+        osc = integrate.quad(
+            lambda t: t**-beta, t_split, np.inf, weight="cos", wvar=1.0,
+            epsabs=1e-13 * t_split**-beta, limlst=100,
+        )[0]  # fmt: skip
+    return float(a ** (beta - 1) * (head + t_split ** (1 - beta) / (beta - 1) - osc))
+
+
+def c_beta(beta: float) -> float:
+    return math.pi / (2 * special.gamma(beta) * math.sin(math.pi * (beta - 1) / 2))
+
+
+@given(beta=st.floats(1.01, 2.99), log_a=st.floats(-5.0, 5.0))
+def test_tail_integral_matches_scipy_quadrature(beta, log_a):
+    a = 10.0**log_a
+    ref = tail_integral_reference(beta, a)
+    # Measured (switch at a = 1, series below, contour above): ≤ 4e-15 relative for β ≤ 2.95,
+    # ≤ 4e-13 at β = 2.99; the reference itself is good to ~1e-11 at a ≥ 1e5.
+    assert _core.tail_integral(beta, a) == pytest.approx(ref, rel=1e-10)
+    # Each method on its side of the switch (and a little beyond it).
+    if a <= 4.0:
+        assert _core.tail_integral(beta, a, "series") == pytest.approx(ref, rel=1e-10)
+    if a >= 0.75:
+        assert _core.tail_integral(beta, a, "contour") == pytest.approx(ref, rel=1e-10)
+
+
+@pytest.mark.parametrize("beta", [1.05, 1.7, 2.3, 2.9])
+def test_tail_integral_limits(beta):
+    # a → 0: I_β ~ c_β a^(β−1), next term −a²/(2(3 − β)).
+    for a in (1e-6, 1e-4):
+        i = _core.tail_integral(beta, a)
+        assert i == pytest.approx(c_beta(beta) * a ** (beta - 1), rel=2 * a ** (3 - beta))
+        assert i - c_beta(beta) * a ** (beta - 1) == pytest.approx(
+            -(a**2) / (2 * (3 - beta)), rel=1e-3
+        )
+    # a → ∞: I_β → 1/(β − 1); after the (1 − sin a/a) term of C_z the rest is O(a⁻²).
+    for a in (1e3, 1e5, 1e6):
+        i = _core.tail_integral(beta, a)
+        assert abs(i - 1 / (beta - 1) - math.sin(a) / a) < 4 / a**2
+    assert _core.tail_integral(beta, math.inf) == 1 / (beta - 1)
+    assert _core.tail_integral(beta, 0.0) == 0.0
+    with pytest.raises(InvalidParameterError):
+        _core.tail_integral(3.0, 1.0)
+    with pytest.raises(InvalidParameterError):
+        _core.tail_integral(2.0, -1.0)
+    with pytest.raises(InvalidParameterError):
+        _core.tail_integral(2.0, 1.0, "simpson")
+
+
+def eq9_implied_cz(d: float, xp: float, xl: float, lag: NDArray[np.float64]) -> NDArray:
+    """2 (3 − D) ξ⊥² [(1 − sin a/a) + I_β(a)], a = 2πλ/ξ∥, with I_β by the SciPy reference."""
+    beta = 7 - 2 * d
+    a = 2 * np.pi * np.asarray(lag) / xl
+    i = np.array([tail_integral_reference(beta, v) for v in a])
+    return 2 * (3 - d) * xp**2 * (1 - np.sin(a) / a + i)
+
+
+@pytest.mark.parametrize("d", [2.1, 2.35, 2.5, 2.8])
+def test_eq9_implied_cz_is_the_expected_cz_of_a_long_fine_track(d):
+    """The continuous C_z against E[C_z(kΔx)] = 2 Σ S_m Δf (1 − cos 2πmk/N) of the "eq9"
+    synthesis (N = 2²⁰, Δx = ξ∥/100, a track of 10⁴ ξ∥).
+
+    The discrete sum differs from the integral by (i) the frequencies above Nyquist
+    f_N = 1/(2Δx), absent from the track: 2∫_{f_N}^∞ S (1 − cos 2πfλ) df
+    = 2 k f_min^β f_N^(1−β) I_β(πk), up to 55 % of C_z at k = 1 (D = 2.8) — subtracted here;
+    (ii) the end-point term of the Riemann sum at f_N, Δf S(f_N)(1 − cos πk) (Euler–Maclaurin;
+    the sum weights the Nyquist term fully) — added; (iii) the periodisation of the track,
+    ~(ξ∥/2πL)² ≈ 2e-10 relative. What is left is asserted below 1e-8 + |term (ii)|/C_z
+    (measured ≤ 3.2e-10)."""
+    xp, xl = 1e-3, 4.2e-3
+    n, dx = 2**20, xl / 100
+    beta, k_topo = 7 - 2 * d, (3 - d) * xp**2 * xl
+    ks = np.unique(np.geomspace(1, n // 10, 40).astype(np.int64))
+    s = _core.synth_psd(d, xp, xl, n, dx, "eq9")
+    disc = expected_cz(s, n, dx, ks)
+    lag = ks * dx
+    cont = _core.spectrum_hdc(d, xp, xl, lag, "eq9")
+    np.testing.assert_allclose(cont, eq9_implied_cz(d, xp, xl, lag), rtol=1e-10)
+    f_n, df = 1 / (2 * dx), 1 / (n * dx)
+    nyq = np.array([_core.tail_integral(beta, math.pi * k) for k in ks])
+    above = 2 * k_topo * (1 / xl) ** beta * f_n ** (1 - beta) * nyq
+    s_n = k_topo * (f_n * xl) ** -beta
+    end = df * s_n * (1 - np.cos(np.pi * ks))
+    assert np.max(abs(disc / cont - 1)) > 0.05  # the Nyquist term matters …
+    resid = disc / (cont - above + end) - 1
+    print(f"\nD = {d}: max |residual| {np.max(abs(resid)):.1e}")
+    assert np.all(abs(resid) < 1e-8 + abs(end) / cont)  # … and is all there is
+
+
+def test_eq9_fit_is_exact_on_the_exact_eq9_implied_cz():
+    for d, xp, xl in [(2.05, 1e-3, 4.2e-3), BLUNT, (2.9, 3e-4, 2e-3)]:
+        dx, n = xl / 100, 30_000
+        k = np.arange(1, n // 5)
+        h = rt.HeightDifferenceCorrelation(
+            lag=k * dx, cz=_core.spectrum_hdc(d, xp, xl, k * dx, "eq9"),
+            count=(n - k).astype(np.int64), dx=dx,
+        )  # fmt: skip
+        fit = rt.fit_self_affine(h, model="eq9")
+        assert fit.D == pytest.approx(d, abs=1e-8)
+        assert fit.xi_perp == pytest.approx(xp, rel=1e-8)
+        assert fit.xi_par == pytest.approx(xl, rel=1e-8)
+        assert (fit.method, fit.model) == ("hdc", "eq9") and fit.rms_log_residual < 1e-9
+        # Same points as the Eq. 8 fit.
+        e8 = rt.fit_self_affine(h)
+        assert (e8.lag_range, e8.n_points, e8.model) == (fit.lag_range, fit.n_points, "eq8")
+
+
+@functools.cache
+def eq9_fits(case: tuple[float, float, float]) -> dict[str, NDArray[np.float64]]:
+    """Per seed the model="eq9" fit of the measured C_z of an "eq9" track (D, ξ⊥, ξ∥, D_err,
+    ξ⊥_err, ξ∥_err), and the same fit of the generator's expected C_z."""
+    d, xp, xl = case
+    dx = xl / 100
+    k_max = math.floor(0.1 * (N - 1))
+    rows = []
+    for seed in SEEDS:
+        z = rt.synthesize_profile(d, xp, xl, N, dx, rows=ROWS, seed=seed, model="eq9")
+        f = rt.fit_self_affine(rt.height_difference_correlation(z, dx, max_lag=k_max * dx),
+                               model="eq9")  # fmt: skip
+        rows.append((f.D, f.xi_perp, f.xi_par, f.D_err, f.xi_perp_err, f.xi_par_err))
+    e = rt.fit_self_affine(expected_hdc(d, xp, xl, N, dx, "eq9", k_max), model="eq9")
+    return {"hdc": np.array(rows), "expected": np.array([e.D, e.xi_perp, e.xi_par])}
+
+
+@pytest.mark.parametrize("case", CASES, ids=CASE_IDS)
+def test_eq9_fit_recovers_eq9_tracks(case):
+    """fit_self_affine(model="eq9") on synthesize_profile(model="eq9") tracks, 8 seeds × 4 rows
+    × 2¹⁶ points, ξ∥ = 100 dx (≈ 0.3 s per case)."""
+    d, xp, xl = case
+    r = eq9_fits(case)
+    off = offsets(r["hdc"], np.array(case))
+    sys_ = offsets(r["expected"][None, :], np.array(case))[0]
+    print(f"\nEq. 9-implied fit on eq9 tracks {case}: mean {off.mean(0)}, max |.| "
+          f"{abs(off).max(0)}, sd {off.std(0, ddof=1)}; expected-C_z fit {sys_}")  # fmt: skip
+    # Systematic part (the fit of the generator's expected C_z), measured: D −0.003 (2.1) …
+    # −0.019 (2.5), ξ⊥ −0.1 … −1.4 %, ξ∥ −0.1 … −1.3 %: the track lacks the frequencies above
+    # Nyquist (test above), lowering C_z at the smallest lags. The model is the C_z of the
+    # continuous surface, right for point samples of a real one.
+    assert -0.03 < sys_[0] < 0.0
+    assert np.all(abs(sys_[1:]) < 0.025)
+    # Tracks, measured max over 8 seeds: |ΔD| ≤ 0.025, ξ⊥ ≤ 2.2 %, ξ∥ ≤ 3.5 % (sd 0.004–0.009,
+    # 0.6–0.8 %, 1.3–1.6 %). Tolerances ≈ measured + 3 sd. (Eq. 8's fit of the same tracks:
+    # D +0.07 … +0.24, ξ⊥ × 1.4–1.7, ξ∥ × 0.29.)
+    assert np.all(abs(off[:, 0]) < 0.045)
+    assert np.all(abs(off[:, 1]) < 0.045)
+    assert np.all(abs(off[:, 2]) < 0.08)
+
+
+def test_eq9_fit_standard_errors_are_lower_bounds():
+    """Measured ratio (scatter over seeds)/(mean Gauss–Newton error): D 1.7–2.0, ξ⊥ 4–5,
+    ξ∥ 2.8–2.9: the residuals at neighbouring lags are correlated (as for Eq. 8)."""
+    for case in CASES:
+        r = eq9_fits(case)["hdc"]
+        rel = np.column_stack([r[:, 0], r[:, 1] / case[1], r[:, 2] / case[2]])
+        err = np.column_stack([r[:, 3], r[:, 4] / case[1], r[:, 5] / case[2]])
+        ratio = rel.std(0, ddof=1) / err.mean(0)
+        assert np.all(ratio > 0.5) and np.all(ratio < 12), (case, ratio)
+
+
+def test_eq9_result_hdc_has_the_eq9_shape():
+    d, xp, xl = BLUNT
+    s = rt.SelfAffine.from_descriptors(d, xp, xl, model="eq9")
+    lag = np.array([[0.0, xl / 50, xl / 3], [xl, 10 * xl, np.inf]])
+    np.testing.assert_allclose(
+        s.hdc(lag[:, :2].ravel()), np.r_[0.0, eq9_implied_cz(d, xp, xl, lag[0, 1:2]),
+                                          eq9_implied_cz(d, xp, xl, lag[1, :2])], rtol=1e-10
+    )  # fmt: skip
+    out = s.hdc(lag)
+    assert out.shape == (2, 3)
+    assert out[1, 2] == pytest.approx(xp**2 * (1 + 2 * (3 - d)), rel=1e-14)  # the plateau
+    assert np.isnan(s.hdc(np.nan))
+    # psd() stays Eq. 9 and hdc() of an "eq8" result stays Eq. 8.
+    e8 = rt.SelfAffine.from_descriptors(d, xp, xl)
+    np.testing.assert_array_equal(s.psd([1.0, 1e3]), e8.psd([1.0, 1e3]))
+    np.testing.assert_allclose(e8.hdc(lag[0]), eq8(d, xp, xl, lag[0]), rtol=1e-12)
+    assert "model='eq9'" in repr(s) and "model" not in repr(e8)
+
+
+@pytest.mark.parametrize("bad", ["eq10", "EQ9", "", None, 9])
+def test_unknown_model_raises_invalid_parameter_naming_model(bad):
+    z = rt.synthesize_profile(*BLUNT, 5000, 4.2e-5, seed=1)
+    h = rt.height_difference_correlation(z, 4.2e-5)
+    with pytest.raises(InvalidParameterError, match="model"):
+        rt.fit_self_affine(h, model=bad)
+    with pytest.raises(InvalidParameterError, match="model"):
+        rt.SelfAffine.from_descriptors(*BLUNT, model=bad)
+    with pytest.raises(InvalidParameterError, match="model"):
+        _core.fit_hdc(h.lag, h.cz, np.ascontiguousarray(h.count, np.uint64), h.dx, None, "eq10")
 
 
 # --- default lag range ---------------------------------------------------------------------

@@ -51,6 +51,7 @@ def fit_hdc(
     count: NDArray[np.uint64],
     dx: float,
     lag_range: tuple[float, float] | None = None,
+    model: str = "eq8",
 ) -> tuple[float, float, float, float, float, float, tuple[float, float], int, float]: ...
 def fit_psd(
     f: NDArray[np.float64],
@@ -69,6 +70,14 @@ def synth_psd(
     d: float, xi_perp: float, xi_par: float, n: int, dx: float, model: str
 ) -> NDArray[np.float64]: ...
 def synth_corner(d: float, xi_perp: float, xi_par: float, model: str) -> tuple[float, float]: ...
+
+# I_β(a) = ∫₁^∞ u^(−β)(1 − cos au) du; method: "auto" | "series" | "contour"
+def tail_integral(beta: float, a: float, method: str = "auto") -> float: ...
+
+# C_z (m²) of the continuous synthesis spectrum at lags (m); "eq9": the C_z implied by Eq. 9
+def spectrum_hdc(
+    d: float, xi_perp: float, xi_par: float, lag: NDArray[np.float64], model: str
+) -> NDArray[np.float64]: ...
 
 # surface: height distribution, summits, preprocessing (rubbertrac_core::surface::{distribution,
 # summits, preprocess}); arrays come back flattened row-major

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -15,6 +15,14 @@ from rubbertrac_rs._validation import as_float_array, finite, positive
 
 __all__ = ["SelfAffine", "fit_self_affine", "fit_self_affine_psd"]
 
+_HDC_MODELS = ("eq8", "eq9")
+
+
+def _hdc_model(model: Any) -> str:
+    if not isinstance(model, str) or model not in _HDC_MODELS:
+        raise InvalidParameterError(f"model must be 'eq8' or 'eq9', got {model!r}")
+    return model
+
 
 @dataclass(frozen=True)
 class SelfAffine:
@@ -22,7 +30,8 @@ class SelfAffine:
 
     A result of :func:`fit_self_affine` (``method="hdc"``) or :func:`fit_self_affine_psd`
     (``method="psd"``), or known descriptors from :meth:`from_descriptors` (zero errors,
-    ``method="given"``). Constructing one checks 2 < D < 3 and ξ⊥, ξ∥ > 0 (finite).
+    ``method="given"``). Constructing one checks 2 < D < 3, ξ⊥, ξ∥ > 0 (finite) and the
+    ``model``.
 
     Attributes
     ----------
@@ -46,6 +55,11 @@ class SelfAffine:
         rms residual of ln C_z (or ln S) about the fitted broken line.
     method : str
         ``"hdc"``, ``"psd"`` or ``"given"``.
+    model : str
+        The C_z model the descriptors belong to, and the shape :meth:`hdc` returns:
+        ``"eq8"`` (Eq. 8's broken line; the default, and that of PSD fits and given
+        descriptors unless asked) or ``"eq9"`` (the C_z implied by Eq. 9's spectrum, from
+        ``fit_self_affine(..., model="eq9")``). :meth:`psd` is Eq. 9 for both.
 
     Examples
     --------
@@ -65,8 +79,10 @@ class SelfAffine:
     n_points: int = 0
     rms_log_residual: float = math.nan
     method: str = "given"
+    model: str = "eq8"
 
     def __post_init__(self) -> None:
+        _hdc_model(self.model)
         d = finite("D", self.D)
         if not 2.0 < d < 3.0:
             raise InvalidParameterError(f"D must be in the open interval (2, 3), got {d}")
@@ -74,7 +90,9 @@ class SelfAffine:
         positive("xi_par", self.xi_par)
 
     @classmethod
-    def from_descriptors(cls, D: float, xi_perp: float, xi_par: float) -> SelfAffine:
+    def from_descriptors(
+        cls, D: float, xi_perp: float, xi_par: float, *, model: str = "eq8"
+    ) -> SelfAffine:
         """Known descriptors (zero standard errors).
 
         Parameters
@@ -83,14 +101,19 @@ class SelfAffine:
             Fractal dimension, 2 < D < 3.
         xi_perp, xi_par : float
             ξ⊥ and ξ∥ in metres, finite and > 0.
+        model : {"eq8", "eq9"}
+            The C_z shape of :meth:`hdc` (see the class docs).
 
         Raises
         ------
         InvalidParameterError
-            A descriptor outside its domain, or not a real number.
+            A descriptor outside its domain, or not a real number; an unknown ``model``.
         """
         return cls(
-            D=finite("D", D), xi_perp=finite("xi_perp", xi_perp), xi_par=finite("xi_par", xi_par)
+            D=finite("D", D),
+            xi_perp=finite("xi_perp", xi_perp),
+            xi_par=finite("xi_par", xi_par),
+            model=_hdc_model(model),
         )
 
     @property
@@ -114,15 +137,27 @@ class SelfAffine:
         return 1.0 / self.xi_par
 
     def hdc(self, lag: ArrayLike) -> NDArray[np.float64]:
-        r"""C_z of Eq. 8 at lags λ ≥ 0 (m), in m², vectorised.
+        r"""C_z at lags λ ≥ 0 (m), in m², vectorised, of the ``model``.
+
+        ``model="eq8"``, Eq. 8:
 
         .. math:: C_z(λ) = ξ_⊥^2 (λ/ξ_∥)^{6-2D} \ (λ < ξ_∥), \qquad ξ_⊥^2 \ (λ ≥ ξ_∥)
+
+        ``model="eq9"``, the C_z implied by Eq. 9's spectrum :meth:`psd`
+        (a = 2πλ/ξ∥, β = 7 − 2D; see :func:`fit_self_affine`):
+
+        .. math:: C_z(λ) = 2 (3 - D)\,ξ_⊥^2 \left[1 - \frac{\sin a}{a} + I_β(a)\right],
+                  \qquad I_β(a) = \int_1^∞ u^{-β} (1 - \cos a u)\,du
 
         NaN propagates; a negative lag raises :class:`InvalidParameterError`.
         """
         lam = np.asarray(lag, dtype=np.float64)
         if np.any(lam < 0):
             raise InvalidParameterError(f"lag must be >= 0, got {lam[lam < 0].ravel()[0]}")
+        if self.model == "eq9":
+            flat = np.ascontiguousarray(lam.ravel())
+            cz = _core.spectrum_hdc(self.D, self.xi_perp, self.xi_par, flat, "eq9")
+            return np.asarray(cz.reshape(lam.shape), dtype=np.float64)
         t = np.minimum(lam / self.xi_par, 1.0)
         return np.asarray(self.xi_perp**2 * t ** (6.0 - 2.0 * self.D), dtype=np.float64)
 
@@ -141,17 +176,18 @@ class SelfAffine:
         return np.asarray(self.topothesy * t ** (2.0 * self.D - 7.0), dtype=np.float64)
 
     def __repr__(self) -> str:
+        shape = "" if self.model == "eq8" else f", model={self.model!r}"
         if self.method == "given":
             return (
                 f"SelfAffine(D={self.D:.4g}, xi_perp={self.xi_perp:.4g} m, "
-                f"xi_par={self.xi_par:.4g} m)"
+                f"xi_par={self.xi_par:.4g} m{shape})"
             )
         lo, hi = self.lag_range
         return (
             f"SelfAffine(D={self.D:.4f} ± {self.D_err:.2g}, "
             f"xi_perp={self.xi_perp:.4g} ± {self.xi_perp_err:.2g} m, "
             f"xi_par={self.xi_par:.4g} ± {self.xi_par_err:.2g} m; {self.method} fit of "
-            f"{self.n_points} points over {lo:.3g}..{hi:.3g} m)"
+            f"{self.n_points} points over {lo:.3g}..{hi:.3g} m{shape})"
         )
 
 
@@ -168,7 +204,7 @@ def _range(name: str, value: Any) -> tuple[float, float] | None:
     return lo, hi
 
 
-def _result(t: tuple[Any, ...], method: str) -> SelfAffine:
+def _result(t: tuple[Any, ...], method: str, model: str = "eq8") -> SelfAffine:
     d, xp, xl, de, xpe, xle, rng, n, rms = t
     return SelfAffine(
         D=d,
@@ -181,11 +217,19 @@ def _result(t: tuple[Any, ...], method: str) -> SelfAffine:
         n_points=int(n),
         rms_log_residual=rms,
         method=method,
+        model=model,
     )
 
 
-def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -> SelfAffine:
-    r"""Fit Eq. 8 to a height-difference correlation: D, ξ⊥, ξ∥ with standard errors.
+def fit_self_affine(
+    hdc: Any,
+    *,
+    lag_range: tuple[float, float] | None = None,
+    model: Literal["eq8", "eq9"] = "eq8",
+) -> SelfAffine:
+    r"""Fit Eq. 8, or the C_z implied by Eq. 9, to a height-difference correlation: D, ξ⊥, ξ∥.
+
+    ``model="eq8"`` (default), Eq. 8:
 
     .. math:: C_z(λ) = ξ_⊥^2 (λ/ξ_∥)^{6-2D} \ (λ < ξ_∥), \qquad ξ_⊥^2 = 2σ^2 \ (λ ≥ ξ_∥)
 
@@ -194,6 +238,23 @@ def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -
     (c, b, x_b): for a fixed break (c, b) are linear and solved in closed form; the break is
     scanned over the data and refined by Brent's bracketed minimisation (Rust core,
     ``rubbertrac_core::surface::fit``).
+
+    ``model="eq9"``, the C_z implied by Eq. 9's spectrum (S = k for f ≤ 1/ξ∥,
+    k (fξ∥)^(−β) above, β = 7 − 2D, k = (3 − D) ξ⊥² ξ∥; see :meth:`SelfAffine.psd`):
+
+    .. math:: C_z(λ) = 2\int_0^∞ S(f)\,(1 - \cos 2πfλ)\,df
+              = 2 (3 - D)\,ξ_⊥^2 \left[1 - \frac{\sin a}{a} + I_β(a)\right],
+              \quad a = \frac{2πλ}{ξ_∥}, \quad I_β(a) = \int_1^∞ u^{-β}(1 - \cos au)\,du
+
+    which rises as ξ⊥² (λ/ξ∥)^(6−2D)·2(3 − D) c_β (2π)^(6−2D) at small λ and bends smoothly
+    into the plateau ξ⊥² (1 + 2(3 − D)) (twice the variance of Eq. 9's spectrum). I_β is
+    evaluated in Rust (power series for a ≤ 1, the rotated contour u = 1 + it with
+    Gauss–Legendre panels above; relative error ≤ 4e-15 for 1.01 ≤ β ≤ 2.95, ≤ 4e-13 at
+    β = 2.99, measured against SciPy quadrature). (D, ln ξ⊥, ln ξ∥) minimise the squared
+    residuals of ln C_z by Levenberg–Marquardt, starting from the Eq. 8 fit corrected by its
+    known bias on such tracks (D − 0.1, ξ∥ × 3.4, ξ⊥ from the plateau) and from the Eq. 8 fit
+    itself, keeping the better; the points, weights and default lag range are those of the
+    Eq. 8 fit (the Eq. 8 fit runs first, and its errors are raised).
 
     **Points.** Lags with no pair (``count == 0``) or NaN C_z are dropped, and so are values
     C_z ≤ 1e-24 m² (an rms height difference below 1 pm: the rounding noise of a constant
@@ -213,12 +274,16 @@ def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -
         ``.dx`` m); all-lag or log-spaced.
     lag_range : (float, float), optional
         (lo, hi) in metres, 0 < lo < hi: fit only lags in [lo, hi] instead of the default.
+    model : {"eq8", "eq9"}
+        The C_z model: Eq. 8's broken line (default) or the C_z implied by Eq. 9. See
+        *Which model* in the Notes.
 
     Returns
     -------
     SelfAffine
-        D, ξ⊥, ξ∥, their standard errors, the lags fitted (``lag_range``), ``n_points``,
-        ``rms_log_residual``, ``method="hdc"``.
+        D, ξ⊥ (m), ξ∥ (m), their standard errors, the lags fitted (``lag_range``, m),
+        ``n_points``, ``rms_log_residual`` (of ln C_z about the model), ``method="hdc"`` and
+        ``model``; its :meth:`~SelfAffine.hdc` is the fitted model's C_z.
 
     Raises
     ------
@@ -227,11 +292,15 @@ def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -
         the range (the best break leaves fewer than 3 points above it: ξ∥ and ξ⊥ are not
         determined), no power-law part (fewer than 3 below, or a slope within 3 standard
         errors of 0: D is not determined), or a slope giving D outside (2, 3). Each message
-        names the lag range fitted.
+        names the lag range fitted. With ``model="eq9"`` also: fewer than 3 lags at or above
+        the fitted ξ∥ (no plateau) or at or below ξ∥/(2π) (no power-law part), or D at the
+        edge of (2, 3).
+    ConvergenceError
+        ``model="eq9"``: Levenberg–Marquardt did not converge in 200 iterations.
     InvalidDataError
         Lags not positive and increasing, negative or infinite C_z, mismatched arrays.
     InvalidParameterError
-        ``lag_range`` not a pair 0 < lo < hi.
+        ``lag_range`` not a pair 0 < lo < hi; ``model`` not ``"eq8"`` or ``"eq9"``.
     TypeError
         ``hdc`` lacks ``lag``, ``cz``, ``count`` or ``dx``.
 
@@ -252,14 +321,30 @@ def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -
     bend biases D upwards. On tracks of :func:`synthesize_profile` with ``model="eq8"``
     (a PSD whose C_z has Eq. 8's two asymptotes exactly) and ξ∥ = 100 dx the fit returned
     ξ⊥ within 1 %, but D too large by 0.04 (D = 2.5) to 0.14 (D = 2.1) and ξ∥ too large by
-    30–130 %; on ``model="eq9"`` tracks D too large by 0.07–0.24 and ξ∥ about 3.4× too small
-    (MODEL.md §1). :func:`fit_self_affine_psd` is the unbiased cross-check on Eq. 9-shaped
-    spectra.
+    30–130 %; on ``model="eq9"`` tracks D too large by 0.07–0.24, ξ⊥ × 1.4–1.7 and ξ∥ about
+    3.4× too small (MODEL.md §1). :func:`fit_self_affine_psd` is the unbiased cross-check on
+    Eq. 9-shaped spectra.
+
+    *Which model* **[reading]**. The friction model consumes Eq. 9 with its topothesy
+    k = (3 − D) ξ⊥² ξ∥ (MODEL.md §1: "use Eq. 9 with its k inside Eq. 11"), and Eqs. 8 and 9
+    disagree on the small-λ prefactor and on the plateau, so descriptors meant for Eq. 11
+    should come from ``model="eq9"``: it fits the C_z that Eq. 9's spectrum implies, with the
+    same D, ξ⊥, ξ∥. ``model="eq8"`` stays the default (the paper fits Eq. 8 to C_z) and is
+    the descriptors of Eq. 8 itself. Measured on :func:`synthesize_profile` tracks with
+    ``model="eq9"`` (8 seeds × 4 rows × 2¹⁶ points, ξ∥ = 100 dx, D = 2.1–2.5 and the blunt
+    asphalt): ``model="eq9"`` recovered D within 0.025, ξ⊥ within 2.2 % and ξ∥ within 3.5 %
+    (sd over seeds 0.004–0.009, 0.6–0.8 %, 1.3–1.6 %). Most of the offset is systematic and
+    comes from the generator, not the fit: a sampled synthetic track lacks the frequencies
+    above its Nyquist frequency, lowering C_z at the smallest lags, so the fit of its exact
+    expected C_z returns D low by 0.003 (D = 2.1) … 0.019 (D = 2.5) and ξ⊥, ξ∥ low by
+    0.1–1.4 %. The model is the C_z of the continuous surface, which point samples of a real
+    surface have at every lag. The standard errors are again lower bounds: the scatter over
+    seeds was 1.7–2.0 × ``D_err``, 4–5 × ``xi_perp_err`` and 2.8–2.9 × ``xi_par_err``.
 
     References
     ----------
     G. Heinrich, M. Klüppel, "Rubber friction, tread deformation and tire traction",
-    Wear 265 (2008) 1052–1060, Eq. 8.
+    Wear 265 (2008) 1052–1060, Eqs. 8 and 9.
 
     Examples
     --------
@@ -268,7 +353,14 @@ def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -
     >>> fit = rt.fit_self_affine(rt.height_difference_correlation(z, 4.2e-5, max_lag=0.03))
     >>> 2.35 < fit.D < 2.5 and abs(fit.xi_perp / 1.18e-3 - 1) < 0.05
     True
+    >>> z9 = rt.synthesize_profile(2.35, 1.18e-3, 4.2e-3, 2**16, 4.2e-5, rows=4, seed=1,
+    ...                            model="eq9")
+    >>> h9 = rt.height_difference_correlation(z9, 4.2e-5, max_lag=0.66)
+    >>> fit9 = rt.fit_self_affine(h9, model="eq9")
+    >>> abs(fit9.D - 2.35) < 0.04, abs(fit9.xi_par / 4.2e-3 - 1) < 0.06, fit9.model
+    (True, True, 'eq9')
     """
+    shape = _hdc_model(model)
     try:
         lag_v, cz_v, count_v, dx_v = hdc.lag, hdc.cz, hdc.count, hdc.dx
     except AttributeError:
@@ -288,7 +380,8 @@ def fit_self_affine(hdc: Any, *, lag_range: tuple[float, float] | None = None) -
         raise InvalidDataError(f"hdc.count: pair counts must be >= 0, got {count_a.min()}")
     count = np.ascontiguousarray(count_a, dtype=np.uint64)
     dx = positive("hdc.dx", dx_v)
-    return _result(_core.fit_hdc(lag, cz, count, dx, _range("lag_range", lag_range)), "hdc")
+    rng = _range("lag_range", lag_range)
+    return _result(_core.fit_hdc(lag, cz, count, dx, rng, shape), "hdc", shape)
 
 
 def fit_self_affine_psd(psd: Any, *, f_range: tuple[float, float] | None = None) -> SelfAffine:

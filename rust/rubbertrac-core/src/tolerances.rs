@@ -115,3 +115,51 @@ pub const FFT_TILE: usize = 32;
 /// Most bins [`crate::surface::distribution::histogram`] accepts (a guard against allocating
 /// gigabytes for a typo; 2²⁶ bins is far beyond any resolvable density).
 pub const HISTOGRAM_MAX_BINS: usize = 1 << 26;
+
+/// At and below this a, [`crate::surface::synth::tail_integral`] evaluates I_β(a) by its power
+/// series, above by the rotated contour. Measured (tests/test_fit.py; against a SciPy QAWS +
+/// QAWF quadrature and against each other): the series loses ~log10(cosh a) digits and more as
+/// β → 3 (c_β a^(β−1) and a²/(2(3 − β)) cancel): relative 2e-15 at a = 1 for β ≤ 2.95,
+/// 4e-13 at β = 2.99, 1e-13 … 2e-11 at a = 8; the contour's panels are at rounding level
+/// (≤ 4e-14) from a = 1 up to 1e6 but fail below (1e-12 at a = 0.5 for β = 2.7, 1e-3 at
+/// a = 0.1). So a = 1.
+pub const IBETA_SERIES_MAX_A: f64 = 1.0;
+
+/// Cap on the terms of the power series of I_β(a) and of 1 − sin(a)/a (a ≤ 3 needs ~20).
+pub const IBETA_SERIES_MAX_TERMS: usize = 200;
+
+/// Panel edges in s = a t of the 16-point Gauss–Legendre quadrature of the rotated-contour
+/// integral J = (1/a) ∫₀^∞ (1 + is/a)^(−β) e^(−s) ds of I_β(a): doubling widths, so every panel
+/// is a few units long against the decay e^(−s), truncated at s = 47 (e^(−47) = 4e-21).
+pub const IBETA_CONTOUR_PANELS: [f64; 7] = [0.0, 1.0, 3.0, 7.0, 15.0, 31.0, 47.0];
+
+/// The Eq. 9-implied C_z fit ([`crate::surface::fit::fit_hdc_eq9`]) starts from the Eq. 8 fit
+/// with D lowered by this: measured, the Eq. 8 fit of Eq. 9-shaped tracks returns D too large by
+/// 0.07 (D = 2.5) … 0.24 (D = 2.1).
+pub const FIT_EQ9_START_D_SHIFT: f64 = 0.1;
+
+/// … and ξ∥ multiplied by this (the Eq. 8 fit of Eq. 9-shaped tracks returns ξ∥ × 0.29).
+pub const FIT_EQ9_START_XI_PAR_FACTOR: f64 = 3.4;
+
+/// The Levenberg–Marquardt iteration of the Eq. 9-implied C_z fit keeps D in
+/// (2 + this, 3 − this): I_β diverges as β = 7 − 2D → 1 or 3.
+pub const FIT_EQ9_D_MARGIN: f64 = 1e-4;
+
+/// Central-difference step in D and ln ξ∥ of the Jacobian of the Eq. 9-implied C_z fit (the
+/// model is accurate to ~1e-14 relative, so the derivatives are good to ~1e-8).
+pub const FIT_EQ9_FD_STEP: f64 = 1e-6;
+
+/// The Eq. 9-implied C_z fit has converged when every component of a Levenberg–Marquardt step
+/// in (D, ln ξ⊥, ln ξ∥) is below this.
+pub const FIT_EQ9_XTOL: f64 = 1e-10;
+
+/// Iteration cap of the Eq. 9-implied C_z fit (measured: 5–15 iterations from the Eq. 8 start).
+pub const FIT_EQ9_MAX_ITER: usize = 200;
+
+/// Initial, smallest and largest Marquardt damping μ (JᵀJ + μ diag JᵀJ) of the Eq. 9-implied
+/// C_z fit; beyond the largest no step lowers the SSE and the iterate is a minimum to rounding.
+pub const FIT_EQ9_LM_MU0: f64 = 1e-3;
+/// See [`FIT_EQ9_LM_MU0`].
+pub const FIT_EQ9_LM_MU_MIN: f64 = 1e-12;
+/// See [`FIT_EQ9_LM_MU0`].
+pub const FIT_EQ9_LM_MU_MAX: f64 = 1e12;

@@ -32,9 +32,11 @@ use rayon::prelude::*;
 use realfft::num_complex::Complex;
 use realfft::RealFftPlanner;
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 use crate::error::{check_fractal_dimension, check_positive, Error, Result};
 use crate::parallel;
+use crate::tolerances::{IBETA_CONTOUR_PANELS, IBETA_SERIES_MAX_A, IBETA_SERIES_MAX_TERMS};
 
 /// The shape of the synthesis spectrum.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -71,6 +73,7 @@ pub struct SelfAffineSpectrum {
     pub model: SpectrumModel,
     level: f64,
     corner: f64,
+    c_beta: f64,
 }
 
 /// c_β = ∫₀^∞ u^(−β)(1 − cos u) du = π / (2 Γ(β) sin(π(β − 1)/2)), for 1 < β < 3: the constant
@@ -83,6 +86,199 @@ pub fn cz_power_law_integral(beta: f64) -> Result<f64> {
         return Err(Error::parameter("beta", beta, "in (1, 3)"));
     }
     Ok(PI / (2.0 * gamma(beta) * (PI * (beta - 1.0) / 2.0).sin()))
+}
+
+/// How [`tail_integral`] evaluates I_β(a).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TailMethod {
+    /// The power series for a ≤ [`IBETA_SERIES_MAX_A`], the rotated contour above (the
+    /// switch measured: see [`IBETA_SERIES_MAX_A`]).
+    Auto,
+    /// The power series at any a (loses ~ log10(cosh a) digits: for testing).
+    Series,
+    /// The rotated contour at any a (inaccurate for a < 1: for testing).
+    Contour,
+}
+
+/// I_β(a) = ∫₁^∞ u^(−β) (1 − cos a u) du for 1 < β < 3 and a ≥ 0: the part of the
+/// height-difference correlation contributed by the power-law segment of a flat-then-power-law
+/// PSD (Eq. 9's shape), see [`SelfAffineSpectrum::hdc`].
+///
+/// Two representations, each accurate where the other is not:
+///
+/// - *Series* (small and moderate a). With t = a u, I_β(a) = a^(β−1) [c_β − ∫₀^a t^(−β)(1 − cos t) dt]
+///   and the cosine series integrated term by term:
+///
+///   ```text
+///   I_β(a) = c_β a^(β−1) − Σ_{m≥1} (−1)^(m+1) a^(2m) / ((2m)! (2m − β + 1))
+///   ```
+///
+///   with c_β = [`cz_power_law_integral`]. The terms grow to ~cosh a before they fall, so the
+///   series loses about log10(cosh a) digits.
+/// - *Rotated contour* (large a). I_β(a) = 1/(β − 1) − Re ∫₁^∞ u^(−β) e^(iau) du, and on
+///   u = 1 + i t (the integrand decays in the upper half plane)
+///
+///   ```text
+///   ∫₁^∞ u^(−β) e^(iau) du = i e^(ia) J,   J = (1/a) ∫₀^∞ (1 + i s/a)^(−β) e^(−s) ds,
+///   I_β(a) = 1/(β − 1) + Jr sin a + Ji cos a      (J = Jr + i Ji)
+///   ```
+///
+///   J by 16-point Gauss–Legendre on the panels [`IBETA_CONTOUR_PANELS`] of s (truncated
+///   where e^(−s) < 1e-20). The integrand is analytic but for the branch point s = i a, so the
+///   panels near s = 0 need a ≳ 1.
+///
+/// [`TailMethod::Auto`] switches at a = [`IBETA_SERIES_MAX_A`] = 1; measured against an
+/// independent SciPy quadrature (tests/test_fit.py), the relative error is ≤ 4e-15 for
+/// β ∈ [1.01, 2.95] and ≤ 4e-13 at β = 2.99 (a ∈ [1e-6, 1e6]; the reference's own error is
+/// ~1e-11 at a ≥ 1e5).
+///
+/// # Errors
+/// β outside (1, 3) (the integral diverges), a negative or NaN.
+pub fn tail_integral(beta: f64, a: f64, method: TailMethod) -> Result<f64> {
+    let t = TailIntegral::new(beta)?;
+    if a.is_nan() || a < 0.0 {
+        return Err(Error::parameter("a", a, ">= 0"));
+    }
+    Ok(match method {
+        TailMethod::Auto => t.eval(a),
+        TailMethod::Series => t.series(a),
+        TailMethod::Contour => t.contour(a),
+    })
+}
+
+/// I_β(a) of [`tail_integral`] for one β, with c_β computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TailIntegral {
+    beta: f64,
+    c_beta: f64,
+}
+
+impl TailIntegral {
+    /// For 1 < β < 3.
+    ///
+    /// # Errors
+    /// β outside (1, 3).
+    pub fn new(beta: f64) -> Result<Self> {
+        Ok(TailIntegral { beta, c_beta: cz_power_law_integral(beta)? })
+    }
+
+    /// I_β(a) for a ≥ 0 (series below [`IBETA_SERIES_MAX_A`], contour above); +∞ gives the
+    /// limit 1/(β − 1), NaN gives NaN.
+    pub fn eval(&self, a: f64) -> f64 {
+        if a.is_nan() {
+            f64::NAN
+        } else if a == f64::INFINITY {
+            1.0 / (self.beta - 1.0)
+        } else if a <= IBETA_SERIES_MAX_A {
+            self.series(a)
+        } else {
+            self.contour(a)
+        }
+    }
+
+    /// The power series (see [`tail_integral`]).
+    pub fn series(&self, a: f64) -> f64 {
+        if a <= 0.0 {
+            return 0.0;
+        }
+        let a2 = a * a;
+        let (mut term, mut sum) = (1.0, 0.0);
+        for m in 1..=IBETA_SERIES_MAX_TERMS {
+            let k = 2.0 * m as f64;
+            term *= a2 / ((k - 1.0) * k);
+            let t = term / (k - self.beta + 1.0);
+            sum += if m % 2 == 1 { t } else { -t };
+            if t <= f64::EPSILON * 1e-2 * sum.abs() {
+                break;
+            }
+        }
+        self.c_beta * a.powf(self.beta - 1.0) - sum
+    }
+
+    /// The rotated contour with Gauss–Legendre panels (see [`tail_integral`]).
+    pub fn contour(&self, a: f64) -> f64 {
+        if a <= 0.0 {
+            return 0.0;
+        }
+        let (nodes, weights) = gauss_legendre_16();
+        let (mut jr, mut ji) = (0.0, 0.0);
+        for p in IBETA_CONTOUR_PANELS.windows(2) {
+            let (mid, half) = (0.5 * (p[0] + p[1]), 0.5 * (p[1] - p[0]));
+            for (&x, &w) in nodes.iter().zip(weights) {
+                let s = mid + half * x;
+                let q = s / a;
+                // (1 + i q)^(−β) = (1 + q²)^(−β/2) e^(−iβ atan q).
+                let modulus = (-0.5 * self.beta * (q * q).ln_1p() - s).exp();
+                let phase = self.beta * q.atan();
+                jr += half * w * modulus * phase.cos();
+                ji -= half * w * modulus * phase.sin();
+            }
+        }
+        let (jr, ji) = (jr / a, ji / a);
+        1.0 / (self.beta - 1.0) + jr * a.sin() + ji * a.cos()
+    }
+}
+
+/// C_z(λ) = 2 A f_c [(1 − sin a/a) + I_β(a)], a = 2π|λ| f_c, of the one-sided PSD A for
+/// f ≤ f_c and A (f/f_c)^(−β) above (see [`SelfAffineSpectrum::hdc`]); `level` A (m³),
+/// `corner` f_c (1/m), `lag` λ (m). NaN propagates; an infinite lag gives the plateau
+/// 2 A f_c β/(β − 1).
+pub fn flat_power_law_hdc(tail: &TailIntegral, level: f64, corner: f64, lag: f64) -> f64 {
+    let a = 2.0 * PI * lag.abs() * corner;
+    let shape = if a == f64::INFINITY { 1.0 + tail.eval(a) } else { one_minus_sinc(a) + tail.eval(a) };
+    2.0 * level * corner * shape
+}
+
+/// 1 − sin(a)/a, by its Taylor series below a = 1 (no cancellation), directly above.
+pub fn one_minus_sinc(a: f64) -> f64 {
+    if a.abs() >= 1.0 {
+        return 1.0 - a.sin() / a;
+    }
+    let a2 = a * a;
+    let (mut term, mut sum) = (1.0, 0.0);
+    for m in 1..=IBETA_SERIES_MAX_TERMS {
+        let k = 2.0 * m as f64;
+        term *= a2 / (k * (k + 1.0));
+        sum += if m % 2 == 1 { term } else { -term };
+        if term <= f64::EPSILON * 1e-2 * sum {
+            break;
+        }
+    }
+    sum
+}
+
+/// Nodes and weights of the 16-point Gauss–Legendre rule on [−1, 1], by Newton's iteration on
+/// P₁₆ from the Chebyshev-like guesses cos(π(i − ¼)/(n + ½)) (converged to rounding), computed
+/// once.
+fn gauss_legendre_16() -> &'static ([f64; 16], [f64; 16]) {
+    static RULE: OnceLock<([f64; 16], [f64; 16])> = OnceLock::new();
+    RULE.get_or_init(|| {
+        const N: usize = 16;
+        let (mut x, mut w) = ([0.0; N], [0.0; N]);
+        for i in 0..N / 2 {
+            let mut z = (PI * (i as f64 + 0.75) / (N as f64 + 0.5)).cos();
+            let mut dp = 0.0;
+            for _ in 0..100 {
+                // P_n(z) by the three-term recurrence, and P_n'(z).
+                let (mut p0, mut p1) = (1.0, z);
+                for k in 2..=N {
+                    let kf = k as f64;
+                    (p0, p1) = (p1, ((2.0 * kf - 1.0) * z * p1 - (kf - 1.0) * p0) / kf);
+                }
+                dp = N as f64 * (z * p1 - p0) / (z * z - 1.0);
+                let dz = p1 / dp;
+                z -= dz;
+                if dz.abs() < 1e-16 {
+                    break;
+                }
+            }
+            x[i] = -z;
+            x[N - 1 - i] = z;
+            w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+            w[N - 1 - i] = w[i];
+        }
+        (x, w)
+    })
 }
 
 /// Γ(x) for x > 0 by the Lanczos approximation (g = 7, 9 terms; relative error ~1e-15).
@@ -137,7 +333,8 @@ impl SelfAffineSpectrum {
                 "lengths whose spectrum level and corner are finite",
             ));
         }
-        Ok(SelfAffineSpectrum { d, xi_perp, xi_par, model, level, corner })
+        let c_beta = cz_power_law_integral(7.0 - 2.0 * d)?;
+        Ok(SelfAffineSpectrum { d, xi_perp, xi_par, model, level, corner, c_beta })
     }
 
     /// The flat level of the PSD (m³): k for [`SpectrumModel::Eq9`], A for Eq8.
@@ -158,6 +355,26 @@ impl SelfAffineSpectrum {
         } else {
             self.level * (f / self.corner).powf(2.0 * self.d - 7.0)
         }
+    }
+
+    /// The C_z (m²) of this continuous spectrum at a lag λ ≥ 0 (m), Eq. 7's expectation
+    /// C_z(λ) = 2 ∫₀^∞ S(f) (1 − cos 2πfλ) df; with the level A, the corner f_c and
+    /// a = 2π λ f_c:
+    ///
+    /// ```text
+    /// C_z(λ) = 2 A f_c [(1 − sin a / a) + I_β(a)],   β = 7 − 2D,
+    /// ```
+    ///
+    /// I_β by [`tail_integral`]. For [`SpectrumModel::Eq9`] (A = k = (3 − D) ξ⊥² ξ∥,
+    /// f_c = 1/ξ∥) this is *the C_z implied by Eq. 9*, 2(3 − D) ξ⊥² [(1 − sin a/a) + I_β(a)]
+    /// with a = 2πλ/ξ∥; its limits are ξ⊥² (λ/ξ∥)^(6−2D) · 2(3 − D) c_β (2π)^(β−1) as λ → 0
+    /// and the plateau 2(3 − D) ξ⊥² β/(β − 1) = ξ⊥² (1 + 2(3 − D)) as λ → ∞. A sampled track
+    /// lacks the frequencies above its Nyquist frequency, and its expected C_z is lower (tests
+    /// of the fit). NaN propagates; λ < 0 is treated as |λ| (C_z is even); +∞ gives the plateau.
+    pub fn hdc(&self, lag: f64) -> f64 {
+        // β = 7 − 2D is in (1, 3): `new` checked D in (2, 3).
+        let t = TailIntegral { beta: 7.0 - 2.0 * self.d, c_beta: self.c_beta };
+        flat_power_law_hdc(&t, self.level, self.corner, lag)
     }
 
     /// The discrete spectrum of an n-point track at spacing dx: S(f_m) at f_m = m/(n dx) for
@@ -259,6 +476,63 @@ mod tests {
     fn c_beta_at_two_is_half_pi() {
         assert!((cz_power_law_integral(2.0).unwrap() - PI / 2.0).abs() < 1e-14);
         assert!(cz_power_law_integral(3.0).is_err() && cz_power_law_integral(1.0).is_err());
+    }
+
+    #[test]
+    fn gauss_legendre_16_is_exact_to_degree_31() {
+        let (x, w) = gauss_legendre_16();
+        assert!((w.iter().sum::<f64>() - 2.0).abs() < 1e-14);
+        for p in 0..32 {
+            let q: f64 = x.iter().zip(w).map(|(x, w)| w * x.powi(p)).sum();
+            let exact = if p % 2 == 1 { 0.0 } else { 2.0 / (p as f64 + 1.0) };
+            assert!((q - exact).abs() < 1e-14, "x^{p}: {q} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn tail_integral_methods_agree_and_have_the_limits() {
+        for beta in [1.01, 1.3, 2.0, 2.6, 2.99] {
+            let t = TailIntegral::new(beta).unwrap();
+            // Both representations where both are accurate.
+            for a in [0.75, 1.0, 2.0, 4.0, 6.0] {
+                let (s, c) = (t.series(a), t.contour(a));
+                assert!((s / c - 1.0).abs() < 5e-11, "β={beta} a={a}: {s} vs {c}");
+            }
+            // a → 0: c_β a^(β−1) − a²/(2(3 − β)); a → ∞: 1/(β − 1) + sin a/a + O(a⁻²).
+            let a: f64 = 1e-6;
+            let small = t.c_beta * a.powf(beta - 1.0) - a * a / (2.0 * (3.0 - beta));
+            assert!((t.eval(a) / small - 1.0).abs() < 1e-12);
+            let a: f64 = 1e6;
+            let large = 1.0 / (beta - 1.0) + a.sin() / a;
+            assert!((t.eval(a) - large).abs() < 4.0 / (a * a), "{} vs {large}", t.eval(a));
+            assert_eq!(t.eval(f64::INFINITY), 1.0 / (beta - 1.0));
+            assert!(t.eval(f64::NAN).is_nan());
+        }
+        assert!(tail_integral(3.0, 1.0, TailMethod::Auto).is_err());
+        assert!(tail_integral(2.0, -1.0, TailMethod::Auto).is_err());
+    }
+
+    #[test]
+    fn eq9_hdc_has_the_plateau_and_small_lag_limits() {
+        let (d, xp, xl) = (2.35, 1.18e-3, 4.2e-3);
+        let s = SelfAffineSpectrum::new(d, xp, xl, SpectrumModel::Eq9).unwrap();
+        let plateau = xp * xp * (1.0 + 2.0 * (3.0 - d));
+        assert!((s.hdc(f64::INFINITY) / plateau - 1.0).abs() < 1e-14);
+        assert!((s.hdc(1e4 * xl) / plateau - 1.0).abs() < 1e-6);
+        let beta = 7.0 - 2.0 * d;
+        let lam = 1e-7 * xl;
+        let power = 2.0
+            * (3.0 - d)
+            * xp
+            * xp
+            * cz_power_law_integral(beta).unwrap()
+            * (2.0 * PI * lam / xl).powf(beta - 1.0);
+        assert!((s.hdc(lam) / power - 1.0).abs() < 1e-4);
+        assert_eq!(s.hdc(0.0), 0.0);
+        assert_eq!(s.hdc(-xl), s.hdc(xl));
+        // The Eq8 spectrum's C_z has Eq. 8's plateau ξ⊥².
+        let e8 = SelfAffineSpectrum::new(d, xp, xl, SpectrumModel::Eq8).unwrap();
+        assert!((e8.hdc(f64::INFINITY) / (xp * xp) - 1.0).abs() < 1e-12);
     }
 
     #[test]

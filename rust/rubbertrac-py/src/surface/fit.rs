@@ -4,8 +4,8 @@
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::prelude::*;
-use rubbertrac_core::surface::fit::{self, Plateau, SelfAffineFit};
-use rubbertrac_core::surface::synth::{self, SelfAffineSpectrum, SpectrumModel};
+use rubbertrac_core::surface::fit::{self, HdcModel, Plateau, SelfAffineFit};
+use rubbertrac_core::surface::synth::{self, SelfAffineSpectrum, SpectrumModel, TailMethod};
 
 use crate::arrays::slice1;
 use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
@@ -17,9 +17,10 @@ fn fit_tuple(f: SelfAffineFit) -> FitTuple {
     (f.d, f.xi_perp, f.xi_par, f.d_err, f.xi_perp_err, f.xi_par_err, f.range, f.n_points, f.rms_log_residual)
 }
 
-/// Eq. 8 fit of a C_z: lag (m), cz (m², NaN allowed), count (pairs), dx (m), optional lag range.
+/// Fit of a C_z by Eq. 8 (`model="eq8"`) or the C_z implied by Eq. 9 (`"eq9"`): lag (m), cz (m²,
+/// NaN allowed), count (pairs), dx (m), optional lag range.
 #[pyfunction]
-#[pyo3(signature = (lag, cz, count, dx, lag_range=None))]
+#[pyo3(signature = (lag, cz, count, dx, lag_range=None, model="eq8"))]
 fn fit_hdc<'py>(
     py: Python<'py>,
     lag: PyReadonlyArray1<'py, f64>,
@@ -27,13 +28,57 @@ fn fit_hdc<'py>(
     count: PyReadonlyArray1<'py, u64>,
     dx: f64,
     lag_range: Option<(f64, f64)>,
+    model: &str,
 ) -> PyResult<FitTuple> {
+    let model = match model {
+        "eq8" => HdcModel::Eq8,
+        "eq9" => HdcModel::Eq9,
+        other => {
+            return Err(InvalidParameterError::new_err(format!(
+                "model must be 'eq8' or 'eq9', got {other:?}"
+            )))
+        }
+    };
     let (lag, cz) = (slice1("lag", &lag)?, slice1("cz", &cz)?);
     let count = count
         .as_slice()
         .map_err(|_| InvalidDataError::new_err("count: array must be C-contiguous uint64"))?;
-    let fit = py.detach(|| fit::fit_hdc(lag, cz, count, dx, lag_range)).map_err(to_py)?;
+    let fit = py.detach(|| fit::fit_hdc_model(lag, cz, count, dx, lag_range, model)).map_err(to_py)?;
     Ok(fit_tuple(fit))
+}
+
+/// I_β(a) = ∫₁^∞ u^(−β)(1 − cos au) du by `method` "auto", "series" or "contour".
+#[pyfunction]
+#[pyo3(signature = (beta, a, method="auto"))]
+fn tail_integral(beta: f64, a: f64, method: &str) -> PyResult<f64> {
+    let method = match method {
+        "auto" => TailMethod::Auto,
+        "series" => TailMethod::Series,
+        "contour" => TailMethod::Contour,
+        other => {
+            return Err(InvalidParameterError::new_err(format!(
+                "method must be 'auto', 'series' or 'contour', got {other:?}"
+            )))
+        }
+    };
+    synth::tail_integral(beta, a, method).map_err(to_py)
+}
+
+/// The C_z (m²) of a synthesis spectrum, continuous in f, at lags (m): the C_z implied by
+/// Eq. 9 for "eq9".
+#[pyfunction]
+fn spectrum_hdc<'py>(
+    py: Python<'py>,
+    d: f64,
+    xi_perp: f64,
+    xi_par: f64,
+    lag: PyReadonlyArray1<'py, f64>,
+    model: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let spec = spectrum(d, xi_perp, xi_par, model)?;
+    let lag = slice1("lag", &lag)?;
+    let out: Vec<f64> = py.detach(|| lag.iter().map(|&l| spec.hdc(l)).collect());
+    Ok(out.into_pyarray(py))
 }
 
 /// Eq. 9 fit of a one-sided PSD: f (1/m, increasing), psd (m³), optional frequency range.
@@ -137,5 +182,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(synthesize, m)?)?;
     m.add_function(wrap_pyfunction!(synth_psd, m)?)?;
     m.add_function(wrap_pyfunction!(synth_corner, m)?)?;
+    m.add_function(wrap_pyfunction!(tail_integral, m)?)?;
+    m.add_function(wrap_pyfunction!(spectrum_hdc, m)?)?;
     Ok(())
 }
