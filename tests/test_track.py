@@ -233,3 +233,15 @@ def test_track_of_captif_profile(path: Path, fit_module: Any) -> None:
     assert 0.3 < t.summit_shift / t.sigma < 0.8  # ... and stand above the mean plane
     assert t.despiked is not None and t.despiked.fraction < 0.01
     assert t.heights is not None and abs(float(np.mean(t.heights))) < 1e-12
+
+
+def test_track_from_scan_passes_the_fit_model_through() -> None:
+    z = rt.synthesize_profile(2.3, 1e-3, 4e-3, 2**15, 4e-5, rows=2, seed=3, model="eq9")
+    t8 = rt.Track.from_scan(z, 4e-5, despike=False)
+    t9 = rt.Track.from_scan(z, 4e-5, despike=False, model="eq9")
+    hdc = rt.height_difference_correlation(
+        rt.detrend(z, kind="linear"), 4e-5, lags="log", n_lags=128
+    )
+    want = rt.fit_self_affine(hdc, model="eq9")
+    assert t9.descriptors.model == "eq9" and t8.descriptors.model == "eq8"
+    assert (t9.D, t9.xi_perp, t9.xi_par) == pytest.approx((want.D, want.xi_perp, want.xi_par))

@@ -198,6 +198,7 @@ class Track:
         detrend: Literal["mean", "linear", "polynomial", "plane"] | None = "linear",
         degree: int | None = None,
         lag_range: tuple[float, float] | None = None,
+        model: Literal["eq8", "eq9"] = "eq8",
         n_lags: int = 128,
         summit_window: float | None = None,
         bins: int = 100,
@@ -212,7 +213,8 @@ class Track:
            dropouts;
         3. ``detrend`` again on the cleaned heights (the spikes biased the first fit);
         4. :func:`height_difference_correlation` on ``n_lags`` log-spaced lags and
-           :func:`~rubbertrac_rs.fit_self_affine` (Eq. 8) over ``lag_range`` → D, ξ⊥, ξ∥;
+           :func:`~rubbertrac_rs.fit_self_affine` (Eq. 8, or the C_z implied by Eq. 9 with
+           ``model="eq9"``) over ``lag_range`` → D, ξ⊥, ξ∥;
         5. :func:`height_distribution` → σ, skewness, φ samples;
         6. :func:`summits` over windows of ξ∥ (or ``summit_window``) → s, z_0.
 
@@ -233,7 +235,11 @@ class Track:
         degree : int, optional
             Degree for ``detrend="polynomial"``.
         lag_range : (float, float), optional
-            Lags (m) of the fit of Eq. 8; default :func:`~rubbertrac_rs.fit_self_affine`'s.
+            Lags (m) of the fit; default :func:`~rubbertrac_rs.fit_self_affine`'s.
+        model : {"eq8", "eq9"}
+            C_z model of the fit (see :func:`~rubbertrac_rs.fit_self_affine`): the paper's
+            Eq. 8 (default, comparable with published descriptors) or the C_z implied by
+            Eq. 9's spectrum, whose topothesy k then describes the measured spectrum.
         n_lags : int
             Number of log-spaced lags of C_z given to the fit.
         summit_window : float, optional
@@ -284,7 +290,7 @@ class Track:
         hdc = height_difference_correlation(
             z, step, lags="log", n_lags=positive_int("n_lags", n_lags, minimum=8)
         )
-        fit = fit_self_affine(hdc, lag_range=lag_range)
+        fit = fit_self_affine(hdc, lag_range=lag_range, model=model)
         window = fit.xi_par if summit_window is None else positive("summit_window", summit_window)
         length = n * step
         if round(window / step) > n:
