@@ -16,10 +16,9 @@ from rubbertrac_rs._core import (
     InvalidDataError,
     InvalidParameterError,
     RubbertracError,
-    get_num_threads,
-    set_num_threads,
 )
 from rubbertrac_rs._data import EXAMPLES, example_path
+from rubbertrac_rs._threads import get_num_threads, set_num_threads
 from rubbertrac_rs.io import (
     Scan,
     ScanFormatError,

@@ -30,13 +30,12 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     cleaned = rt.despike(z)
     z = rt.detrend(cleaned.z, kind=args.detrend)
     print(f"despike   removed {cleaned.removed} points "
-          f"({100 * cleaned.removed / z.size:.2f} %); detrend: {args.detrend}")
+          f"({100 * cleaned.fraction:.2f} % of the measured points); detrend: {args.detrend}")
 
     hdc = rt.height_difference_correlation(z, dx, lags="log", n_lags=120)
     fit = rt.fit_self_affine(hdc)
     nperseg = min(args.nperseg, z.shape[-1])
-    psd = rt.power_spectrum(z, dx, method="welch", nperseg=nperseg)
-    fit_psd = rt.fit_self_affine_psd(psd)
+    psd, fit_psd, psd_error = _psd_cross_check(z, dx, nperseg, args.max_gap)
     stats = rt.height_distribution(z)
     summ = rt.summits(z, dx, fit.xi_par)
 
@@ -45,10 +44,17 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     print(f"          D      = {fit.D:.3f} ± {fit.D_err:.3f}")
     print(f"          ξ⊥     = {fit.xi_perp * 1e3:.3f} ± {fit.xi_perp_err * 1e3:.3f} mm")
     print(f"          ξ∥     = {fit.xi_par * 1e3:.3f} ± {fit.xi_par_err * 1e3:.3f} mm")
-    print(f"PSD fit   (Eq. 9, Welch {psd.n_segments} segments of {nperseg}, "
-          f"{psd.n_skipped} skipped for dropouts)")
-    print(f"          D = {fit_psd.D:.3f} ± {fit_psd.D_err:.3f},  ξ⊥ = {fit_psd.xi_perp * 1e3:.3f} mm,"
-          f"  ξ∥ = {fit_psd.xi_par * 1e3:.3f} mm")
+    if psd is not None:
+        print(f"PSD fit   (Eq. 9, Welch {psd.n_segments} segments of {nperseg}, "
+              f"{psd.n_skipped} skipped for dropout gaps > {args.max_gap} samples, "
+              f"{psd.n_bridged} samples bridged)")
+    if fit_psd is not None:
+        print(f"          D = {fit_psd.D:.3f} ± {fit_psd.D_err:.3f},  "
+              f"ξ⊥ = {fit_psd.xi_perp * 1e3:.3f} mm,  ξ∥ = {fit_psd.xi_par * 1e3:.3f} mm")
+    elif psd is not None:
+        print(f"          not determined: {psd_error}")
+    else:
+        print(f"PSD fit   not determined: {psd_error}")
     print(f"heights   σ = {stats.sigma * 1e3:.3f} mm, skewness = {stats.skewness:.3f}, "
           f"kurtosis = {stats.kurtosis:.3f}")
     print(f"summits   window ξ∥: {summ.count} summits, s = {summ.scale:.3f}, "
@@ -60,7 +66,10 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
         "hdc_fit": {"D": fit.D, "D_err": fit.D_err, "xi_perp": fit.xi_perp,
                     "xi_perp_err": fit.xi_perp_err, "xi_par": fit.xi_par,
                     "xi_par_err": fit.xi_par_err, "lag_range": list(fit.lag_range)},
-        "psd_fit": {"D": fit_psd.D, "xi_perp": fit_psd.xi_perp, "xi_par": fit_psd.xi_par},
+        "psd_fit": None if fit_psd is None else {
+            "D": fit_psd.D, "D_err": fit_psd.D_err, "xi_perp": fit_psd.xi_perp,
+            "xi_par": fit_psd.xi_par, "nperseg": nperseg, "max_gap": args.max_gap},
+        "psd_fit_error": psd_error,
         "heights": {"sigma": stats.sigma, "skewness": stats.skewness, "kurtosis": stats.kurtosis},
         "summits": {"count": int(summ.count), "scale": summ.scale, "shift": summ.shift},
     }
@@ -72,6 +81,25 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
         print(f"plot      {png}")
         result["plot"] = str(png)
     return result
+
+
+def _psd_cross_check(
+    z: Any, dx: float, nperseg: int, max_gap: int
+) -> tuple[Any, Any, str | None]:
+    """Welch PSD and its Eq. 9 fit, or what prevented them (the C_z results stand without).
+
+    Returns (psd or None, fit or None, reason or None). Only a data problem
+    (:class:`rubbertrac_rs.InsufficientDataError`: no clean segment, too many bridged samples,
+    no plateau or power law in the spectrum) is turned into a reason; bad options still raise.
+    """
+    try:
+        psd = rt.power_spectrum(z, dx, method="welch", nperseg=nperseg, max_gap=max_gap)
+    except rt.InsufficientDataError as e:
+        return None, None, str(e)
+    try:
+        return psd, rt.fit_self_affine_psd(psd), None
+    except rt.InsufficientDataError as e:
+        return psd, None, str(e)
 
 
 def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) -> None:
@@ -92,10 +120,12 @@ def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) 
     a.set_ylabel("$C_z$ (mm²)")
     a.legend(fontsize=8)
     a.set_title(f"{title}: height-difference correlation")
-    f = psd.f[1:]
-    b.loglog(f, psd.psd[1:], "-", lw=0.8, label=f"Welch PSD ({psd.n_segments} segments)")
-    b.loglog(f, fit_psd.psd(f), "-", label=f"Eq. 9 fit of the PSD: D = {fit_psd.D:.3f}")
-    b.loglog(f, fit.psd(f), "--", label="Eq. 9 with the $C_z$ descriptors")
+    if psd is not None:
+        f = psd.f[1:]
+        b.loglog(f, psd.psd[1:], "-", lw=0.8, label=f"Welch PSD ({psd.n_segments} segments)")
+        if fit_psd is not None:
+            b.loglog(f, fit_psd.psd(f), "-", label=f"Eq. 9 fit of the PSD: D = {fit_psd.D:.3f}")
+        b.loglog(f, fit.psd(f), "--", label="Eq. 9 with the $C_z$ descriptors")
     b.set_xlabel("f (1/m)")
     b.set_ylabel("S(f) (m³)")
     b.legend(fontsize=8)
@@ -114,15 +144,27 @@ def main(argv: list[str] | None = None) -> int:
     an.add_argument("--dx", type=float, help="spacing in metres, for files that do not carry it")
     an.add_argument("--detrend", default="linear", choices=["mean", "linear"],
                     help="trend removed per profile (default: linear)")
-    an.add_argument("--nperseg", type=int, default=2048, help="Welch segment length (samples)")
+    an.add_argument("--nperseg", type=int, default=16384,
+                    help="Welch segment length in samples, clipped to the profile length "
+                    "(default: 16384, 0.6 m at CAPTIF's 0.0375 mm: the PSD of a road bends into "
+                    "its plateau near 1/(5.5 ξ∥), ~30 mm there, and the Eq. 9 fit needs several "
+                    "frequency bins below that)")
+    an.add_argument("--max-gap", type=int, default=200,
+                    help="longest dropout gap (samples) bridged for the PSD; Welch skips segments "
+                    "with a longer one (default: 200, 7.5 mm at CAPTIF, whose profiles have a gap "
+                    "longer than 8 samples every ~450 samples, so that the library default leaves "
+                    "no clean segment of useful length)")
     an.add_argument("--out", default="out", help="folder for the plot (default: out/)")
     an.add_argument("--no-plot", action="store_true", help="do not write the plot")
     an.add_argument("--json", action="store_true", help="also print the results as JSON")
     args = ap.parse_args(argv)
     try:
         result = _analyse(args)
-    except (rt.RubbertracError, FileNotFoundError) as e:
+    except (rt.RubbertracError, OSError) as e:  # bad data or options; missing/unreadable file
         print(f"error: {e}", file=sys.stderr)
+        return 2
+    except ImportError as e:  # the plot needs matplotlib (pip install rubbertrac_rs[plot])
+        print(f"error: {e}; install matplotlib or pass --no-plot", file=sys.stderr)
         return 2
     if args.json:
         print(json.dumps(result, indent=1))

@@ -36,7 +36,7 @@ def example_path(name: str = "captif-0") -> Path:
     InvalidParameterError
         ``name`` is not one of :data:`EXAMPLES`.
     """
-    if name not in EXAMPLES:
+    if not isinstance(name, str) or name not in EXAMPLES:
         raise InvalidParameterError(f"name must be one of {sorted(EXAMPLES)}, got {name!r}")
     path = Path(str(resources.files("rubbertrac_rs") / "data" / EXAMPLES[name]))
     return path

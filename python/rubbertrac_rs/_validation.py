@@ -15,7 +15,12 @@ from numpy.typing import NDArray
 
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 
-__all__ = ["as_float_array", "as_profiles", "positive", "finite", "positive_int"]
+__all__ = ["as_float_array", "as_profiles", "positive", "finite", "positive_int", "MAX_ABS_HEIGHT"]
+
+#: Largest admissible |height| in metres. Sums of squares of up to 10⁸ heights must not
+#: overflow float64 (≈1.8e308), and no physical surface has heights near 1e100 m: larger values
+#: are refused rather than turned into inf or a silently wrong C_z.
+MAX_ABS_HEIGHT = 1e100
 
 
 def as_float_array(name: str, value: Any, *, ndim: tuple[int, ...] | None = None) -> NDArray[np.float64]:
@@ -25,7 +30,15 @@ def as_float_array(name: str, value: Any, *, ndim: tuple[int, ...] | None = None
     caller's memory. Other real dtypes and layouts are converted once; complex, object, string
     and boolean data are refused.
     """
-    arr = np.asarray(value)
+    if isinstance(value, np.ma.MaskedArray):
+        # masked points are dropouts (SurfaceTopography's convention for undefined data)
+        if value.dtype.kind not in "fiu":
+            raise InvalidDataError(f"{name}: expected real numbers, got an array of dtype {value.dtype}")
+        value = np.ma.filled(value.astype(np.float64), np.nan)
+    try:
+        arr = np.asarray(value)
+    except (ValueError, TypeError) as e:
+        raise InvalidDataError(f"{name}: not a rectangular array of numbers ({e})") from None
     if arr.dtype.kind not in "fiu":
         raise InvalidDataError(f"{name}: expected real numbers, got an array of dtype {arr.dtype}")
     if ndim is not None and arr.ndim not in ndim:
@@ -42,6 +55,13 @@ def as_profiles(name: str, z: Any) -> NDArray[np.float64]:
     Refuses empty arrays, ±inf (dropouts must be NaN) and all-NaN input.
     """
     arr = as_float_array(name, z, ndim=(1, 2))
+    big = np.abs(arr) > MAX_ABS_HEIGHT
+    if big.any() and not np.isinf(arr).any():
+        i = np.unravel_index(int(np.argmax(big)), arr.shape)
+        raise InvalidDataError(
+            f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)} exceeds {MAX_ABS_HEIGHT:g} "
+            "in magnitude; heights are in metres (NaN for dropouts, ±inf refused)"
+        )
     finite = np.isfinite(arr)
     if not finite.all():
         if np.isinf(arr).any():
@@ -73,11 +93,14 @@ def positive(name: str, value: Any) -> float:
     return v
 
 
-def positive_int(name: str, value: Any, *, minimum: int = 1) -> int:
-    """``value`` as an int ≥ ``minimum``."""
+def positive_int(name: str, value: Any, *, minimum: int = 1, maximum: int = 2**62) -> int:
+    """``value`` as an int in [``minimum``, ``maximum``] (the default bound keeps it a valid
+    size for the Rust core; kernels check memory limits themselves)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise InvalidParameterError(f"{name} must be an integer, got {value!r}")
     v = int(value)
     if v < minimum:
         raise InvalidParameterError(f"{name} must be >= {minimum}, got {v}")
+    if v > maximum:
+        raise InvalidParameterError(f"{name} must be <= {maximum}, got {v}")
     return v

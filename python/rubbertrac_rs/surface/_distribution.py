@@ -275,11 +275,14 @@ def summits(z: ArrayLike, dx: float, window: float) -> Summits:
     arr = as_profiles("z", z)
     dx = positive("dx", dx)
     window = positive("window", window)
-    w_samples = round(window / dx)
+    ratio = window / dx
+    if not ratio <= arr.shape[-1] + 1:  # also catches an overflowing (infinite) ratio
+        ratio = float("inf")
+    w_samples = round(ratio) if np.isfinite(ratio) else arr.shape[-1] + 1
     if w_samples < 2 or w_samples > arr.shape[-1]:
         raise InvalidParameterError(
             f"window must span 2 to {arr.shape[-1]} samples (2·dx to the profile length "
-            f"{arr.shape[-1] * dx:.6g} m), got {window} m = {window / dx:.4g} samples"
+            f"{arr.shape[-1] * dx:.6g} m), got {window} m = {ratio:.4g} samples"
         )
     heights, mean_plane, sigma, scale, shift, w, windows, skipped = _core.summits(arr, dx, window)
     heights.flags.writeable = False

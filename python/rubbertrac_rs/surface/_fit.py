@@ -88,6 +88,9 @@ class SelfAffine:
             raise InvalidParameterError(f"D must be in the open interval (2, 3), got {d}")
         positive("xi_perp", self.xi_perp)
         positive("xi_par", self.xi_par)
+        for name in ("D_err", "xi_perp_err", "xi_par_err"):
+            if finite(name, getattr(self, name)) < 0:
+                raise InvalidParameterError(f"{name} must be >= 0, got {getattr(self, name)}")
 
     @classmethod
     def from_descriptors(
@@ -151,7 +154,7 @@ class SelfAffine:
 
         NaN propagates; a negative lag raises :class:`InvalidParameterError`.
         """
-        lam = np.asarray(lag, dtype=np.float64)
+        lam = _real_array("lag", lag)
         if np.any(lam < 0):
             raise InvalidParameterError(f"lag must be >= 0, got {lam[lam < 0].ravel()[0]}")
         if self.model == "eq9":
@@ -169,7 +172,7 @@ class SelfAffine:
         with f_min = 1/ξ∥ and the topothesy k = (3 − D) ξ⊥² ξ∥. NaN propagates; a negative
         frequency raises :class:`InvalidParameterError`.
         """
-        fr = np.asarray(f, dtype=np.float64)
+        fr = _real_array("f", f)
         if np.any(fr < 0):
             raise InvalidParameterError(f"f must be >= 0, got {fr[fr < 0].ravel()[0]}")
         t = np.maximum(fr * self.xi_par, 1.0)
@@ -189,6 +192,19 @@ class SelfAffine:
             f"xi_par={self.xi_par:.4g} ± {self.xi_par_err:.2g} m; {self.method} fit of "
             f"{self.n_points} points over {lo:.3g}..{hi:.3g} m{shape})"
         )
+
+
+def _real_array(name: str, value: Any) -> NDArray[np.float64]:
+    """Real numbers (any shape, NaN allowed) as float64, or InvalidDataError naming ``name``."""
+    if value is None or isinstance(value, str | bytes):
+        raise InvalidParameterError(f"{name}: expected real numbers, got {value!r}")
+    try:
+        arr = np.asarray(value)
+    except (ValueError, TypeError) as e:
+        raise InvalidParameterError(f"{name}: not an array of numbers ({e})") from None
+    if arr.dtype.kind not in "fiu":
+        raise InvalidParameterError(f"{name}: expected real numbers, got dtype {arr.dtype}")
+    return arr.astype(np.float64, copy=False)
 
 
 def _range(name: str, value: Any) -> tuple[float, float] | None:

@@ -116,7 +116,8 @@ def height_difference_correlation(
     k_max = n - 1
     if max_lag is not None:
         ml = positive("max_lag", max_lag)
-        k_max = int(np.floor(ml / dx * (1 + 1e-12)))
+        ratio = ml / dx * (1 + 1e-12)
+        k_max = int(np.floor(ratio)) if ratio < n else n  # an overflowing ratio is out of range
         if k_max < 1 or k_max > n - 1:
             raise InvalidParameterError(
                 f"max_lag must lie in [dx, (n - 1)·dx] = [{dx:.6g}, {(n - 1) * dx:.6g}] m, got {ml}"
@@ -138,8 +139,9 @@ def _lag_samples(lags: Any, dx: float, k_max: int, n: int, n_lags: int) -> NDArr
     if isinstance(lags, str):
         if lags != "log":
             raise InvalidParameterError(f"lags must be an array of lags in metres or 'log', got {lags!r}")
-        ks = np.unique(np.rint(np.geomspace(1.0, float(k_max), n_lags)).astype(np.int64))
-        return ks
+        # at most k_max distinct lags exist: a larger n_lags asks for all of them
+        count = min(n_lags, k_max)
+        return np.unique(np.rint(np.geomspace(1.0, float(k_max), count)).astype(np.int64))
     lam = as_float_array("lags", lags, ndim=(0, 1)).ravel()
     if not np.all(np.isfinite(lam)):
         raise InvalidParameterError(f"lags must be finite, got {lam[~np.isfinite(lam)][0]}")

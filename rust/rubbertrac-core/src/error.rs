@@ -92,12 +92,27 @@ pub fn check_fractal_dimension(name: &'static str, d: f64) -> Result<f64> {
     }
 }
 
-/// Checks that no value is ±inf (NaN is allowed: it marks a dropout).
+/// Largest admissible |height| (metres): sums of squares of up to 10⁸ heights cannot overflow,
+/// and no physical surface comes near it.
+pub const MAX_ABS_HEIGHT: f64 = 1e100;
+
+/// Checks that no value is ±inf (NaN is allowed: it marks a dropout) or beyond
+/// [`MAX_ABS_HEIGHT`] in magnitude.
 pub fn check_no_infinity(name: &'static str, z: &[f64]) -> Result<()> {
-    if let Some((i, v)) = z.iter().enumerate().find(|(_, v)| v.is_infinite()) {
-        return Err(Error::data(name, format!("value {v} at index {i}; dropouts must be NaN, not infinite")));
+    // One pass; NaN compares false and passes.
+    match z.iter().position(|v| v.abs() > MAX_ABS_HEIGHT) {
+        None => Ok(()),
+        Some(i) if z[i].is_infinite() => {
+            Err(Error::data(name, format!("value {} at index {i}; dropouts must be NaN, not infinite", z[i])))
+        }
+        Some(i) => Err(Error::data(
+            name,
+            format!(
+                "value {} at index {i} exceeds {MAX_ABS_HEIGHT:e} in magnitude; heights are in metres",
+                z[i]
+            ),
+        )),
     }
-    Ok(())
 }
 
 /// Checks that a row-major `rows × cols` array has the length it claims and is not empty.

@@ -14,6 +14,11 @@ pub fn slice1<'a>(name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a 
 /// A 1-D (one profile) or 2-D (rows are profiles) C-contiguous float64 array as [`Profiles`].
 pub fn profiles<'a>(name: &'static str, a: &'a PyReadonlyArrayDyn<'_, f64>) -> PyResult<Profiles<'a>> {
     let shape = a.shape().to_vec();
+    // `as_slice` also accepts Fortran order, whose memory holds the columns one after another:
+    // rows would silently become columns.
+    if !a.is_c_contiguous() {
+        return Err(InvalidDataError::new_err(format!("{name}: array must be C-contiguous float64")));
+    }
     let data = a
         .as_slice()
         .map_err(|_| InvalidDataError::new_err(format!("{name}: array must be C-contiguous float64")))?;
