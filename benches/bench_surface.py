@@ -101,60 +101,113 @@ def main() -> None:
     except ImportError:
         st = None
 
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} logical CPUs, "
-          f"{rt.get_num_threads()} rubbertrac threads; numpy {np.__version__}; python "
-          f"{platform.python_version()}")
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} logical CPUs, "
+        f"{rt.get_num_threads()} rubbertrac threads; numpy {np.__version__}; python "
+        f"{platform.python_version()}"
+    )
     print(f"command: python benches/bench_surface.py{' --quick' if args.quick else ''}\n")
     rows: list[dict[str, Any]] = []
 
     def report(case: str, ours: float, ref_name: str, ref: float, diff: float) -> None:
-        rows.append({"case": case, "ours_s": ours, "reference": ref_name, "reference_s": ref,
-                     "ratio": ref / ours, "max_rel_diff": diff})
-        print(f"{case:<44} ours {ours:8.3f} s   {ref_name:<26} {ref:8.3f} s   "
-              f"ratio {ref / ours:6.1f}x   max rel diff {diff:.1e}")
+        rows.append(
+            {
+                "case": case,
+                "ours_s": ours,
+                "reference": ref_name,
+                "reference_s": ref,
+                "ratio": ref / ours,
+                "max_rel_diff": diff,
+            }
+        )
+        print(
+            f"{case:<44} ours {ours:8.3f} s   {ref_name:<26} {ref:8.3f} s   "
+            f"ratio {ref / ours:6.1f}x   max rel diff {diff:.1e}"
+        )
 
     # C_z, all lags, with dropouts
     for label, shape in (("profile", (n1,)), ("scan", (side, side))):
         z = profile(shape, 0.05)
         t_ours, h = best(lambda z=z: rt.height_difference_correlation(z, DX), repeat)
         t_ref, (cz, _) = best(lambda z=z: cz_numpy_fft(z), 1 if not args.quick else repeat)
-        report(f"C_z all lags, {label} {'x'.join(map(str, shape))}, 5% NaN", t_ours,
-               "NumPy FFT reference", t_ref, rel_diff(h.cz[:1000], cz[:1000]))
+        report(
+            f"C_z all lags, {label} {'x'.join(map(str, shape))}, 5% NaN",
+            t_ours,
+            "NumPy FFT reference",
+            t_ref,
+            rel_diff(h.cz[:1000], cz[:1000]),
+        )
         if st is not None:
-            topo = (st.UniformLineScan(np.ma.masked_invalid(z), z.size * DX, periodic=False)
-                    if z.ndim == 1 else
-                    st.Topography(np.ma.masked_invalid(z.T), (z.shape[1] * DX, z.shape[0] * DX),
-                                  periodic=False))
-            t_st, (_, acf) = best(lambda topo=topo: topo.autocorrelation_from_profile(
-                reliable=False, resampling_method=None), 1)
-            report(f"C_z all lags, {label}, 5% NaN", t_ours, "SurfaceTopography ACF", t_st,
-                   rel_diff(h.cz[:1000], 2 * np.ma.filled(acf, np.nan)[1:1001]))
+            topo = (
+                st.UniformLineScan(np.ma.masked_invalid(z), z.size * DX, periodic=False)
+                if z.ndim == 1
+                else st.Topography(
+                    np.ma.masked_invalid(z.T), (z.shape[1] * DX, z.shape[0] * DX), periodic=False
+                )
+            )
+            t_st, (_, acf) = best(
+                lambda topo=topo: topo.autocorrelation_from_profile(
+                    reliable=False, resampling_method=None
+                ),
+                1,
+            )
+            report(
+                f"C_z all lags, {label}, 5% NaN",
+                t_ours,
+                "SurfaceTopography ACF",
+                t_st,
+                rel_diff(h.cz[:1000], 2 * np.ma.filled(acf, np.nan)[1:1001]),
+            )
 
     # PSD: periodogram with bridged single-sample dropouts, and without dropouts
     for label, shape in (("profile", (n1,)), ("scan", (side, side))):
         z = profile(shape, 0.05)
         t_ours, s = best(lambda z=z: rt.power_spectrum(z, DX), repeat)
         t_ref, p = best(lambda z=z: np_periodogram_bridged(z), repeat)
-        report(f"PSD periodogram, {label}, 5% NaN bridged", t_ours, "NumPy interp + rfft", t_ref,
-               rel_diff(s.psd[1:], p[1:]))
+        report(
+            f"PSD periodogram, {label}, 5% NaN bridged",
+            t_ours,
+            "NumPy interp + rfft",
+            t_ref,
+            rel_diff(s.psd[1:], p[1:]),
+        )
         z = profile(shape, 0.0)
         t_ours, s = best(lambda z=z: rt.power_spectrum(z, DX), repeat)
         t_ref, p = best(lambda z=z: periodogram_numpy(z, DX)[1], repeat)
-        report(f"PSD periodogram, {label}, no dropouts", t_ours, "numpy.fft.rfft periodogram",
-               t_ref, rel_diff(s.psd[1:], p[1:]))
+        report(
+            f"PSD periodogram, {label}, no dropouts",
+            t_ours,
+            "numpy.fft.rfft periodogram",
+            t_ref,
+            rel_diff(s.psd[1:], p[1:]),
+        )
         if st is not None:
-            topo = (st.UniformLineScan(z, z.size * DX, periodic=False) if z.ndim == 1 else
-                    st.Topography(z.T, (z.shape[1] * DX, z.shape[0] * DX), periodic=False))
-            t_st, (_, c1d) = best(lambda topo=topo: topo.power_spectrum_from_profile(
-                window="None", reliable=False, resampling_method=None), 1)
-            report(f"PSD periodogram, {label}, no dropouts", t_ours, "SurfaceTopography PSD", t_st,
-                   rel_diff(s.psd[1 : c1d.size], 2 * np.asarray(c1d)[1:]))
+            topo = (
+                st.UniformLineScan(z, z.size * DX, periodic=False)
+                if z.ndim == 1
+                else st.Topography(z.T, (z.shape[1] * DX, z.shape[0] * DX), periodic=False)
+            )
+            t_st, (_, c1d) = best(
+                lambda topo=topo: topo.power_spectrum_from_profile(
+                    window="None", reliable=False, resampling_method=None
+                ),
+                1,
+            )
+            report(
+                f"PSD periodogram, {label}, no dropouts",
+                t_ours,
+                "SurfaceTopography PSD",
+                t_st,
+                rel_diff(s.psd[1 : c1d.size], 2 * np.asarray(c1d)[1:]),
+            )
 
     if not args.quick:
         print()
         for label, shape in (("profile", (n1,)), ("scan", (side, side))):
-            for name, call in (("C_z all lags", "rt.height_difference_correlation(z, DX)"),
-                               ("PSD periodogram", "rt.power_spectrum(z, DX)")):
+            for name, call in (
+                ("C_z all lags", "rt.height_difference_correlation(z, DX)"),
+                ("PSD periodogram", "rt.power_spectrum(z, DX)"),
+            ):
                 ratio = peak_memory_ratio(call, shape)
                 rows.append({"case": f"memory {name} {label}", "peak_extra_over_input": ratio})
                 print(f"peak extra memory, {name}, {label}: {ratio:.1f}x the input")

@@ -529,9 +529,6 @@ case(
     lambda: dt(np.array([1.0])),
     I,
     r"\bz\b",
-    xfail="detrend([1.0]) (default kind='linear', no degree given) raises InvalidParameterError "
-    "'degree must be less than the number of points per profile, got 1': it names an argument "
-    "the caller never passed instead of z being too short (_preprocess.py / core preprocess.rs)",
 )
 case(
     "detrend",
@@ -539,8 +536,6 @@ case(
     lambda: dt(np.zeros((5, 1)), kind="plane"),
     D,
     r"\bz\b",
-    xfail="detrend(np.zeros((5, 1)), kind='plane') raises 'degree must be less than the number "
-    "of points per profile, got 1' (no degree was given; a plane needs 2 × 2): core preprocess.rs",
 )
 
 # despike -----------------------------------------------------------------------------------
@@ -651,8 +646,6 @@ case(
     lambda: _load(dropout_values=["a"]),
     P,
     "dropout_values",
-    xfail="io.load_scan(dropout_values=['a']): float('a') raises a plain ValueError 'could not "
-    "convert string to float' naming no argument",
 )
 case(
     "load_scan",
@@ -660,8 +653,6 @@ case(
     lambda: _load(nan_tokens=[1]),
     P,
     "nan_tokens",
-    xfail="io.load_scan(nan_tokens=[1]) raises AttributeError \"'int' object has no attribute "
-    "'strip'\" (not a ValueError)",
 )
 case(
     "load_scan",
@@ -669,8 +660,6 @@ case(
     lambda: rt.load_scan(Path(npy_file()).with_name("one.txt"), dx=1e-4, delimiter=5),
     P,
     "delimiter",
-    xfail="io.load_scan(text, delimiter=5) raises AttributeError \"'int' object has no "
-    "attribute 'strip'\" (not a ValueError)",
 )
 case(
     "load_scan",
@@ -678,9 +667,6 @@ case(
     lambda: rt.load_scan(None),
     P,
     r"\bpath\b",
-    xfail="io.load_scan(None) raises os.fspath's TypeError 'expected str, bytes or os.PathLike "
-    "object, not NoneType' (undocumented; the io docs promise ScanFormatError/OSError/"
-    "InvalidParameterError)",
 )
 case("load_scan", "missing-file", lambda: rt.load_scan("/nonexistent/scan.dat"), FileNotFoundError)
 case("load_scan", "a-directory", lambda: rt.load_scan(Path(npy_file()).parent), IsADirectoryError)
@@ -704,7 +690,6 @@ case(
     lambda: rt.save_scan(rt.Scan(SINE, dx=1e-4), None),
     P,
     r"\bpath\b",
-    xfail="io.save_scan(scan, None) raises os.fspath's TypeError naming no argument",
 )
 case(
     "save_scan",
@@ -727,8 +712,6 @@ case(
     lambda: rt.Track(2.3, 1e-3, 4e-3, heights=[1.0, 1.0, 1.0]),
     I,
     r"^heights\b",
-    xfail="Track(..., heights=[1, 1, 1]) raises 'z: the 3 finite heights are constant ...': the "
-    "core's message names z, the caller's argument is heights (_track._normalised)",
 )
 case(
     "Track",
@@ -736,8 +719,6 @@ case(
     lambda: rt.Track(2.3, 1e-3, 4e-3, heights=[1.0]),
     I,
     r"^heights\b",
-    xfail="Track(..., heights=[1.0]) raises 'z: moments need at least 2 finite heights': names z, "
-    "not heights (_track._normalised)",
 )
 for _id, _kw in [
     ("summit_scale-zero", {"summit_scale": 0.0}),
@@ -787,9 +768,6 @@ case(
     lambda: fs(rough(), 1e-4, detrend="cubic"),
     P,
     r"\bdetrend\b",
-    xfail="Track.from_scan(..., detrend='cubic') raises \"kind must be 'mean', 'linear', "
-    "'polynomial' or 'plane'\": the message names detrend()'s argument kind, not from_scan's "
-    "detrend (_track.py)",
 )
 case(
     "Track.from_scan",
@@ -1096,13 +1074,6 @@ _OVERFLOW = np.array([1e200, -1e200] * 8)  # σ = 1e200 exactly; C_z = (2e200)²
             lambda z: rt.height_distribution(z).sigma,
             lambda sigma: sigma == pytest.approx(1e200),
             id="height_distribution",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="height_distribution([1e200, -1e200] * 8) returns sigma = inf with NaN "
-                "skewness and kurtosis (m2 overflows) though σ = 1e200 is a double, and "
-                "[1e200, -1e200] * 8 + [1e200] is refused as 'constant (σ = 0e0)' (core "
-                "distribution.rs); scale by max|z| before the powers, or refuse such heights",
-            ),
         ),
         pytest.param(
             lambda z: rt.power_spectrum(z, 1e-4, detrend="none").psd,
@@ -1161,13 +1132,6 @@ else:
     print("RETURNED")
 """
 
-_SYNTH_ABORTS = (
-    "rust/rubbertrac-core/src/surface/synth.rs: the rows·n check only bounds the element count "
-    "by isize::MAX/8, then discrete_psd/synthesize allocate n/2 + 1 and rows·n doubles "
-    "unchecked; the failed allocation aborts the process (SIGABRT, 'memory allocation of ... "
-    "bytes failed') instead of raising InvalidParameterError"
-)
-
 
 @pytest.mark.parametrize(
     "call",
@@ -1180,51 +1144,22 @@ _SYNTH_ABORTS = (
         pytest.param(
             "rt.synthesize_profile(2.3, 1e-3, 4e-3, n=10**15, dx=1e-4)",
             id="synthesize_profile-n-1e15",
-            marks=pytest.mark.xfail(strict=True, reason=_SYNTH_ABORTS),
         ),
         pytest.param(
             "rt.synthesize_profile(2.3, 1e-3, 4e-3, n=10**10, dx=1e-4)",
             id="synthesize_profile-n-1e10",
-            marks=pytest.mark.xfail(strict=True, reason=_SYNTH_ABORTS),
         ),
         pytest.param(
             "rt.synthesize_profile(2.3, 1e-3, 4e-3, n=2**20, dx=1e-4, rows=10**9)",
             id="synthesize_profile-rows-1e9",
-            marks=pytest.mark.xfail(strict=True, reason=_SYNTH_ABORTS),
         ),
         pytest.param(
             "_core.synthesize(2.3, 1e-3, 4e-3, 100, 1e-4, 10**15, 0, 'eq8')",
             id="core-synthesize-rows-1e15",
-            marks=pytest.mark.xfail(strict=True, reason=_SYNTH_ABORTS),
         ),
         pytest.param(
             "_core.synth_psd(2.3, 1e-3, 4e-3, 10**15, 1e-4, 'eq8')",
             id="core-synth_psd-n-1e15",
-            marks=pytest.mark.xfail(strict=True, reason=_SYNTH_ABORTS),
-        ),
-        pytest.param(
-            "rt.height_difference_correlation(np.sin(np.arange(100.0)), 1e-4, lags='log', "
-            "n_lags=10**12)",
-            id="hdc-n_lags-1e12",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="_hdc._lag_samples calls np.geomspace "
-                "with n_lags points before rounding and merging them: "
-                "MemoryError ('Unable to allocate 7.28 TiB'); n_lags > the "
-                "profile length adds no lag and should be clipped or "
-                "refused",
-            ),
-        ),
-        pytest.param(
-            "rt.Track.from_scan(rt.synthesize_profile(2.3, 1e-3, 4e-3, 4096, 1e-4, seed=1), "
-            "1e-4, n_lags=10**12)",
-            id="Track.from_scan-n_lags-1e12",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="Track.from_scan passes n_lags to "
-                "height_difference_correlation: MemoryError, see "
-                "hdc-n_lags-1e12",
-            ),
         ),
     ],
 )
@@ -1392,6 +1327,7 @@ BAD_LAYOUTS: dict[str, Callable[[np.ndarray], Any]] = {
     "none": lambda a: None,
 }
 
+
 def _same(a: Any, b: Any) -> bool:
     """Equal results; floats to 1e-10 (parallel sums over another element order round
     differently; a misread array differs at order 1)."""
@@ -1543,3 +1479,14 @@ def test_every_core_function_is_called_with_bad_input() -> None:
         n.split("-")[0] for n in CORE_SCALAR_CASES
     }
     assert functions - {"get_num_threads"} <= covered, sorted(functions - covered)
+
+
+def test_more_log_lags_than_exist_gives_every_lag_without_allocating_them() -> None:
+    # n_lags beyond the number of distinct lags is clipped (documented), not attempted
+    z = np.sin(np.arange(100.0))
+    h = rt.height_difference_correlation(z, 1e-4, lags="log", n_lags=10**12)
+    np.testing.assert_array_equal(np.rint(h.lag / 1e-4), np.arange(1, 100))
+    t = rt.Track.from_scan(
+        rt.synthesize_profile(2.3, 1e-3, 4e-3, 4096, 1e-4, seed=1), 1e-4, n_lags=10**12
+    )
+    assert 2 < t.D < 3

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import rubbertrac_rs as rt
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from reference import cz_bruteforce, cz_numpy_fft
-
-import rubbertrac_rs as rt
 from rubbertrac_rs.surface import _hdc
 
 
@@ -19,7 +18,11 @@ def profiles_with_dropouts(draw: st.DrawFn, max_rows: int = 3, max_n: int = 80) 
     n = draw(st.integers(2, max_n))
     heights = st.floats(-1e-2, 1e-2, allow_nan=False, width=64)
     z = draw(arrays(np.float64, (rows, n), elements=heights))
-    drop = draw(arrays(np.bool_, (rows, n), elements=st.booleans() if draw(st.booleans()) else st.just(False)))
+    drop = draw(
+        arrays(
+            np.bool_, (rows, n), elements=st.booleans() if draw(st.booleans()) else st.just(False)
+        )
+    )
     z[drop] = np.nan
     if not np.isfinite(z).any():
         z[0, 0] = 0.0
@@ -97,7 +100,9 @@ def test_hdc_matches_numpy_fft_reference_on_scan() -> None:
 
 
 @given(profiles_with_dropouts(), st.floats(-5, 5).filter(lambda a: abs(a) > 1e-3), st.floats(-1, 1))
-def test_hdc_scales_with_square_of_gain_and_ignores_offset(z: np.ndarray, a: float, c: float) -> None:
+def test_hdc_scales_with_square_of_gain_and_ignores_offset(
+    z: np.ndarray, a: float, c: float
+) -> None:
     try:
         h = rt.height_difference_correlation(z, 1.0)
     except rt.InsufficientDataError:
@@ -197,7 +202,12 @@ def test_contiguous_float64_input_is_passed_without_copy(monkeypatch: pytest.Mon
         (np.arange(10.0), {"lags": [12.0]}, rt.InvalidParameterError, "lags"),
         (np.arange(10.0), {"lags": "linear"}, rt.InvalidParameterError, "lags"),
         (np.arange(10.0), {"lags": [np.nan]}, rt.InvalidParameterError, "lags"),
-        (np.array([1.0, np.nan, 2.0, np.nan, 3.0]), {"lags": [1.0]}, rt.InsufficientDataError, "pair"),
+        (
+            np.array([1.0, np.nan, 2.0, np.nan, 3.0]),
+            {"lags": [1.0]},
+            rt.InsufficientDataError,
+            "pair",
+        ),
     ],
 )
 def test_bad_input_raises_named_value_error(z, kwargs, exc, match) -> None:  # type: ignore[no-untyped-def]

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import rubbertrac_rs as rt
 import scipy.signal
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from reference import periodogram_numpy
-
-import rubbertrac_rs as rt
 
 WINDOWS = ["boxcar", "hann", "hamming", "blackman"]
 
@@ -51,11 +50,20 @@ def test_welch_matches_scipy(z: np.ndarray, win: str, detrend: str, data: st.Dat
     noverlap = data.draw(st.integers(0, nperseg - 1))
     dx = 3e-5
     s = rt.power_spectrum(
-        z, dx, method="welch", window=win, detrend=detrend,  # type: ignore[arg-type]
-        nperseg=nperseg, noverlap=noverlap,
+        z,
+        dx,
+        method="welch",
+        window=win,
+        detrend=detrend,  # type: ignore[arg-type]
+        nperseg=nperseg,
+        noverlap=noverlap,
     )
     f, p = scipy.signal.welch(
-        z, fs=1 / dx, window=win, nperseg=nperseg, noverlap=noverlap,
+        z,
+        fs=1 / dx,
+        window=win,
+        nperseg=nperseg,
+        noverlap=noverlap,
         detrend=False if detrend == "none" else detrend,
     )
     np.testing.assert_allclose(s.f, f, rtol=1e-12)
@@ -74,7 +82,9 @@ def test_scan_spectrum_is_mean_of_row_spectra() -> None:
 
 
 @given(heights, st.floats(-10, 10).filter(lambda a: abs(a) > 1e-3), st.floats(-1, 1))
-def test_psd_scales_with_square_of_gain_and_ignores_offset(z: np.ndarray, a: float, c: float) -> None:
+def test_psd_scales_with_square_of_gain_and_ignores_offset(
+    z: np.ndarray, a: float, c: float
+) -> None:
     s = rt.power_spectrum(z, 1e-4)
     g = rt.power_spectrum(a * z + c, 1e-4)
     atol = a * a * _atol(z, 1e-4, s.psd) + 1e-24 * 1e-4 * z.size * c * c

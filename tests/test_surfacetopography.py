@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import rubbertrac_rs as rt
 
 st = pytest.importorskip("SurfaceTopography")
@@ -26,8 +25,9 @@ def _profile(n: int, seed: int, dropouts: float = 0.0) -> np.ndarray:
 def test_surfacetopography_acf_is_half_of_cz(dropouts: float) -> None:
     dx = 2e-5
     z = _profile(3000, 1, dropouts)
-    r, a = st.UniformLineScan(np.ma.masked_invalid(z), z.size * dx, periodic=False)\
-        .autocorrelation_from_profile(reliable=False, resampling_method=None)
+    r, a = st.UniformLineScan(
+        np.ma.masked_invalid(z), z.size * dx, periodic=False
+    ).autocorrelation_from_profile(reliable=False, resampling_method=None)
     h = rt.height_difference_correlation(z, dx)
     np.testing.assert_allclose(np.asarray(r)[1:], h.lag, rtol=1e-12)
     # two independent FFT implementations of the same sums: rounding-level agreement
@@ -37,8 +37,9 @@ def test_surfacetopography_acf_is_half_of_cz(dropouts: float) -> None:
 def test_surfacetopography_scan_acf_pools_profiles_like_ours() -> None:
     dx = 2e-5
     z = np.stack([_profile(500, s, 0.05) for s in range(6)])  # rows are profiles along x
-    topo = st.Topography(np.ma.masked_invalid(z.T), (z.shape[1] * dx, z.shape[0] * dx),
-                         periodic=False)
+    topo = st.Topography(
+        np.ma.masked_invalid(z.T), (z.shape[1] * dx, z.shape[0] * dx), periodic=False
+    )
     _, a = topo.autocorrelation_from_profile(reliable=False, resampling_method=None)
     h = rt.height_difference_correlation(z, dx)
     np.testing.assert_allclose(2 * np.ma.filled(a, np.nan)[1:], h.cz, rtol=1e-8)

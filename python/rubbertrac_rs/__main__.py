@@ -29,8 +29,10 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     print(f"scan      {path.name}: {scan!r}")
     cleaned = rt.despike(z)
     z = rt.detrend(cleaned.z, kind=args.detrend)
-    print(f"despike   removed {cleaned.removed} points "
-          f"({100 * cleaned.fraction:.2f} % of the measured points); detrend: {args.detrend}")
+    print(
+        f"despike   removed {cleaned.removed} points "
+        f"({100 * cleaned.fraction:.2f} % of the measured points); detrend: {args.detrend}"
+    )
 
     hdc = rt.height_difference_correlation(z, dx, lags="log", n_lags=120)
     fit = rt.fit_self_affine(hdc)
@@ -45,30 +47,54 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     print(f"          ξ⊥     = {fit.xi_perp * 1e3:.3f} ± {fit.xi_perp_err * 1e3:.3f} mm")
     print(f"          ξ∥     = {fit.xi_par * 1e3:.3f} ± {fit.xi_par_err * 1e3:.3f} mm")
     if psd is not None:
-        print(f"PSD fit   (Eq. 9, Welch {psd.n_segments} segments of {nperseg}, "
-              f"{psd.n_skipped} skipped for dropout gaps > {args.max_gap} samples, "
-              f"{psd.n_bridged} samples bridged)")
+        print(
+            f"PSD fit   (Eq. 9, Welch {psd.n_segments} segments of {nperseg}, "
+            f"{psd.n_skipped} skipped for dropout gaps > {args.max_gap} samples, "
+            f"{psd.n_bridged} samples bridged)"
+        )
     if fit_psd is not None:
-        print(f"          D = {fit_psd.D:.3f} ± {fit_psd.D_err:.3f},  "
-              f"ξ⊥ = {fit_psd.xi_perp * 1e3:.3f} mm,  ξ∥ = {fit_psd.xi_par * 1e3:.3f} mm")
+        print(
+            f"          D = {fit_psd.D:.3f} ± {fit_psd.D_err:.3f},  "
+            f"ξ⊥ = {fit_psd.xi_perp * 1e3:.3f} mm,  ξ∥ = {fit_psd.xi_par * 1e3:.3f} mm"
+        )
     elif psd is not None:
         print(f"          not determined: {psd_error}")
     else:
         print(f"PSD fit   not determined: {psd_error}")
-    print(f"heights   σ = {stats.sigma * 1e3:.3f} mm, skewness = {stats.skewness:.3f}, "
-          f"kurtosis = {stats.kurtosis:.3f}")
-    print(f"summits   window ξ∥: {summ.count} summits, s = {summ.scale:.3f}, "
-          f"z_0 = {summ.shift * 1e3:.3f} mm")
+    print(
+        f"heights   σ = {stats.sigma * 1e3:.3f} mm, skewness = {stats.skewness:.3f}, "
+        f"kurtosis = {stats.kurtosis:.3f}"
+    )
+    print(
+        f"summits   window ξ∥: {summ.count} summits, s = {summ.scale:.3f}, "
+        f"z_0 = {summ.shift * 1e3:.3f} mm"
+    )
 
     result = {
-        "scan": str(path), "dx": dx, "points": int(z.size), "dropouts": int(np.isnan(scan.z).sum()),
+        "scan": str(path),
+        "dx": dx,
+        "points": int(z.size),
+        "dropouts": int(np.isnan(scan.z).sum()),
         "despiked": int(cleaned.removed),
-        "hdc_fit": {"D": fit.D, "D_err": fit.D_err, "xi_perp": fit.xi_perp,
-                    "xi_perp_err": fit.xi_perp_err, "xi_par": fit.xi_par,
-                    "xi_par_err": fit.xi_par_err, "lag_range": list(fit.lag_range)},
-        "psd_fit": None if fit_psd is None else {
-            "D": fit_psd.D, "D_err": fit_psd.D_err, "xi_perp": fit_psd.xi_perp,
-            "xi_par": fit_psd.xi_par, "nperseg": nperseg, "max_gap": args.max_gap},
+        "hdc_fit": {
+            "D": fit.D,
+            "D_err": fit.D_err,
+            "xi_perp": fit.xi_perp,
+            "xi_perp_err": fit.xi_perp_err,
+            "xi_par": fit.xi_par,
+            "xi_par_err": fit.xi_par_err,
+            "lag_range": list(fit.lag_range),
+        },
+        "psd_fit": None
+        if fit_psd is None
+        else {
+            "D": fit_psd.D,
+            "D_err": fit_psd.D_err,
+            "xi_perp": fit_psd.xi_perp,
+            "xi_par": fit_psd.xi_par,
+            "nperseg": nperseg,
+            "max_gap": args.max_gap,
+        },
         "psd_fit_error": psd_error,
         "heights": {"sigma": stats.sigma, "skewness": stats.skewness, "kurtosis": stats.kurtosis},
         "summits": {"count": int(summ.count), "scale": summ.scale, "shift": summ.shift},
@@ -83,9 +109,7 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     return result
 
 
-def _psd_cross_check(
-    z: Any, dx: float, nperseg: int, max_gap: int
-) -> tuple[Any, Any, str | None]:
+def _psd_cross_check(z: Any, dx: float, nperseg: int, max_gap: int) -> tuple[Any, Any, str | None]:
     """Welch PSD and its Eq. 9 fit, or what prevented them (the C_z results stand without).
 
     Returns (psd or None, fit or None, reason or None). Only a data problem
@@ -112,10 +136,18 @@ def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) 
     ok = hdc.count > 0
     a.loglog(hdc.lag[ok] * 1e3, hdc.cz[ok] * 1e6, ".", ms=4, label="measured $C_z$ (Eq. 7)")
     lam = np.geomspace(hdc.lag[ok][0], hdc.lag[ok][-1], 300)
-    a.loglog(lam * 1e3, fit.hdc(lam) * 1e6, "-", label=(
-        f"Eq. 8: D = {fit.D:.3f}, ξ⊥ = {fit.xi_perp * 1e3:.2f} mm, ξ∥ = {fit.xi_par * 1e3:.2f} mm"))
-    a.axvspan(fit.lag_range[0] * 1e3, fit.lag_range[1] * 1e3, color="0.9", zorder=0,
-              label="fitted range")
+    a.loglog(
+        lam * 1e3,
+        fit.hdc(lam) * 1e6,
+        "-",
+        label=(
+            f"Eq. 8: D = {fit.D:.3f}, ξ⊥ = {fit.xi_perp * 1e3:.2f} mm, "
+            f"ξ∥ = {fit.xi_par * 1e3:.2f} mm"
+        ),
+    )
+    a.axvspan(
+        fit.lag_range[0] * 1e3, fit.lag_range[1] * 1e3, color="0.9", zorder=0, label="fitted range"
+    )
     a.set_xlabel("lag λ (mm)")
     a.set_ylabel("$C_z$ (mm²)")
     a.legend(fontsize=8)
@@ -135,25 +167,41 @@ def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) 
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="rubbertrac", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="rubbertrac", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = ap.add_subparsers(dest="command", required=True)
     an = sub.add_parser("analyse", help="surface statistics and descriptors of a scan")
-    an.add_argument("scan", nargs="?", help="scan file (.dat/.txt/.csv, .npy/.npz, .x3p); "
-                    "default: the bundled CAPTIF profile")
+    an.add_argument(
+        "scan",
+        nargs="?",
+        help="scan file (.dat/.txt/.csv, .npy/.npz, .x3p); default: the bundled CAPTIF profile",
+    )
     an.add_argument("--dx", type=float, help="spacing in metres, for files that do not carry it")
-    an.add_argument("--detrend", default="linear", choices=["mean", "linear"],
-                    help="trend removed per profile (default: linear)")
-    an.add_argument("--nperseg", type=int, default=16384,
-                    help="Welch segment length in samples, clipped to the profile length "
-                    "(default: 16384, 0.6 m at CAPTIF's 0.0375 mm: the PSD of a road bends into "
-                    "its plateau near 1/(5.5 ξ∥), ~30 mm there, and the Eq. 9 fit needs several "
-                    "frequency bins below that)")
-    an.add_argument("--max-gap", type=int, default=200,
-                    help="longest dropout gap (samples) bridged for the PSD; Welch skips segments "
-                    "with a longer one (default: 200, 7.5 mm at CAPTIF, whose profiles have a gap "
-                    "longer than 8 samples every ~450 samples, so that the library default leaves "
-                    "no clean segment of useful length)")
+    an.add_argument(
+        "--detrend",
+        default="linear",
+        choices=["mean", "linear"],
+        help="trend removed per profile (default: linear)",
+    )
+    an.add_argument(
+        "--nperseg",
+        type=int,
+        default=16384,
+        help="Welch segment length in samples, clipped to the profile length "
+        "(default: 16384, 0.6 m at CAPTIF's 0.0375 mm: the PSD of a road bends into "
+        "its plateau near 1/(5.5 ξ∥), ~30 mm there, and the Eq. 9 fit needs several "
+        "frequency bins below that)",
+    )
+    an.add_argument(
+        "--max-gap",
+        type=int,
+        default=200,
+        help="longest dropout gap (samples) bridged for the PSD; Welch skips segments "
+        "with a longer one (default: 200, 7.5 mm at CAPTIF, whose profiles have a gap "
+        "longer than 8 samples every ~450 samples, so that the library default leaves "
+        "no clean segment of useful length)",
+    )
     an.add_argument("--out", default="out", help="folder for the plot (default: out/)")
     an.add_argument("--no-plot", action="store_true", help="do not write the plot")
     an.add_argument("--json", action="store_true", help="also print the results as JSON")

@@ -23,7 +23,9 @@ __all__ = ["as_float_array", "as_profiles", "positive", "finite", "positive_int"
 MAX_ABS_HEIGHT = 1e100
 
 
-def as_float_array(name: str, value: Any, *, ndim: tuple[int, ...] | None = None) -> NDArray[np.float64]:
+def as_float_array(
+    name: str, value: Any, *, ndim: tuple[int, ...] | None = None
+) -> NDArray[np.float64]:
     """``value`` as a C-contiguous float64 array, converted at most once.
 
     A C-contiguous float64 array is returned as is (no copy), so the Rust core borrows the
@@ -33,7 +35,9 @@ def as_float_array(name: str, value: Any, *, ndim: tuple[int, ...] | None = None
     if isinstance(value, np.ma.MaskedArray):
         # masked points are dropouts (SurfaceTopography's convention for undefined data)
         if value.dtype.kind not in "fiu":
-            raise InvalidDataError(f"{name}: expected real numbers, got an array of dtype {value.dtype}")
+            raise InvalidDataError(
+                f"{name}: expected real numbers, got an array of dtype {value.dtype}"
+            )
         value = np.ma.filled(value.astype(np.float64), np.nan)
     try:
         arr = np.asarray(value)
@@ -59,8 +63,8 @@ def as_profiles(name: str, z: Any) -> NDArray[np.float64]:
     if big.any() and not np.isinf(arr).any():
         i = np.unravel_index(int(np.argmax(big)), arr.shape)
         raise InvalidDataError(
-            f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)} exceeds {MAX_ABS_HEIGHT:g} "
-            "in magnitude; heights are in metres (NaN for dropouts, ±inf refused)"
+            f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)} exceeds "
+            f"{MAX_ABS_HEIGHT:g} in magnitude; heights are in metres (NaN for dropouts)"
         )
     finite = np.isfinite(arr)
     if not finite.all():

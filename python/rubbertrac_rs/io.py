@@ -31,6 +31,7 @@ import gzip
 import hashlib
 import json
 import math
+import numbers
 import os
 import re
 import struct
@@ -416,7 +417,9 @@ def load_scan(
     FileNotFoundError, IsADirectoryError, PermissionError
         From the file system, unchanged.
     InvalidParameterError
-        An argument out of its domain (``dx <= 0``, unknown ``format``, ...).
+        An argument out of its domain or of the wrong type (``dx <= 0``, unknown ``format``,
+        a ``path`` that is not a str or path-like, a ``delimiter`` that is not a string,
+        ``nan_tokens`` that are not strings, ``dropout_values`` that are not numbers, ...).
 
     Notes
     -----
@@ -460,7 +463,7 @@ def load_scan(
     >>> land.shape, land.dx
     ((256, 918), 2.58e-06)
     """
-    path_str = os.fspath(path)
+    path_str = _path_argument("path", path)
     p = Path(path_str)
     if dx is not None:
         dx = positive("dx", dx)
@@ -485,6 +488,10 @@ def load_scan(
             )
     elif not all(isinstance(m, str) for m in mask):
         raise InvalidParameterError(f"mask: expected strings (labels or colours), got {mask!r}")
+    if delimiter is not None and not isinstance(delimiter, str):
+        raise InvalidParameterError(
+            f"delimiter must be a string such as ',' or ' ' (or None to detect), got {delimiter!r}"
+        )
     unit_factor = None if length_unit is None else _unit_factor(length_unit, path_str)
     opts = _Options(
         dx=dx,
@@ -494,8 +501,8 @@ def load_scan(
         columns=columns,
         delimiter=delimiter,
         skip_rows=skip_rows,
-        nan_tokens=frozenset(t.strip().lower() for t in nan_tokens),
-        dropout_values=tuple(float(v) for v in dropout_values),
+        nan_tokens=_nan_tokens(nan_tokens),
+        dropout_values=_dropout_values(dropout_values),
         flip_z=bool(flip_z),
         mask=mask,
     )
@@ -544,6 +551,13 @@ def save_scan(scan: Scan, path: str | os.PathLike[str], *, compressed: bool = Tr
     pathlib.Path
         The file written.
 
+    Raises
+    ------
+    InvalidParameterError
+        ``scan`` not a :class:`Scan`, ``path`` not a str or path-like.
+    OSError
+        From the file system, unchanged.
+
     Notes
     -----
     Keys: ``z`` (metres, NaN kept), ``dx``, ``dy`` (if not None), ``unit`` = ``"m"`` and
@@ -563,7 +577,7 @@ def save_scan(scan: Scan, path: str | os.PathLike[str], *, compressed: bool = Tr
     """
     if not isinstance(scan, Scan):
         raise InvalidParameterError(f"scan must be a Scan, got {type(scan).__name__}")
-    p = Path(os.fspath(path))
+    p = Path(_path_argument("path", path))
     if p.suffix.lower() != ".npz":
         p = p.with_name(p.name + ".npz")
     arrays: dict[str, Any] = {
@@ -598,6 +612,49 @@ class _Options:
     dropout_values: tuple[float, ...]
     flip_z: bool
     mask: str | Collection[str]
+
+
+def _path_argument(name: str, path: Any) -> str:
+    """``path`` as a str (os.fspath, bytes decoded), or InvalidParameterError naming ``name``."""
+    try:
+        return os.fsdecode(path)
+    except TypeError:
+        raise InvalidParameterError(
+            f"{name} must be a str or path-like object, got {path!r} ({type(path).__name__})"
+        ) from None
+
+
+def _collection(name: str, values: Any, what: str) -> list[Any]:
+    """The items of ``values``, a collection (not a single string) of ``what``."""
+    if isinstance(values, str | bytes) or not isinstance(values, Collection):
+        raise InvalidParameterError(f"{name} must be a collection of {what}, got {values!r}")
+    return list(values)
+
+
+def _nan_tokens(tokens: Any) -> frozenset[str]:
+    items = _collection("nan_tokens", tokens, "strings (e.g. ['NULL'])")
+    bad = [t for t in items if not isinstance(t, str)]
+    if bad:
+        raise InvalidParameterError(
+            f"nan_tokens must be strings (dropout tokens as written in the file), got {bad[0]!r} "
+            f"in {tokens!r}"
+        )
+    return frozenset(t.strip().lower() for t in items)
+
+
+def _dropout_values(values: Any) -> tuple[float, ...]:
+    items = _collection("dropout_values", values, "numbers (e.g. [-9999])")
+    bad = [
+        v
+        for v in items
+        if isinstance(v, bool | np.bool_) or not isinstance(v, numbers.Real | np.integer)
+    ]
+    if bad:
+        raise InvalidParameterError(
+            f"dropout_values must be numbers (sentinels as stored in the file), got {bad[0]!r} "
+            f"in {values!r}"
+        )
+    return tuple(float(v) for v in items)
 
 
 def _lookup_unit(unit: str) -> float | None:

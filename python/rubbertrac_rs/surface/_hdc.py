@@ -82,7 +82,7 @@ def height_difference_correlation(
         lags used). ``"log"`` chooses ``n_lags`` log-spaced lags from ``dx`` to ``max_lag``.
     n_lags : int
         Number of log-spaced lags requested with ``lags="log"`` (fewer may result after
-        rounding to whole samples at small lags).
+        rounding to whole samples at small lags; n_lags ≥ the number of lags gives them all).
 
     Returns
     -------
@@ -138,10 +138,12 @@ def _lag_samples(lags: Any, dx: float, k_max: int, n: int, n_lags: int) -> NDArr
     """Requested lags (metres, or "log") as unique increasing sample counts in [1, n − 1]."""
     if isinstance(lags, str):
         if lags != "log":
-            raise InvalidParameterError(f"lags must be an array of lags in metres or 'log', got {lags!r}")
-        # at most k_max distinct lags exist: a larger n_lags asks for all of them
-        count = min(n_lags, k_max)
-        return np.unique(np.rint(np.geomspace(1.0, float(k_max), count)).astype(np.int64))
+            raise InvalidParameterError(
+                f"lags must be an array of lags in metres or 'log', got {lags!r}"
+            )
+        if n_lags >= k_max:  # only k_max distinct lags exist: asking for more means all of them
+            return np.arange(1, k_max + 1, dtype=np.int64)
+        return np.unique(np.rint(np.geomspace(1.0, float(k_max), n_lags)).astype(np.int64))
     lam = as_float_array("lags", lags, ndim=(0, 1)).ravel()
     if not np.all(np.isfinite(lam)):
         raise InvalidParameterError(f"lags must be finite, got {lam[~np.isfinite(lam)][0]}")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 from typing import Literal
 
@@ -65,7 +66,7 @@ def detrend(
         than "polynomial".
     InsufficientDataError
         A row with some, but no more than ``degree`` finite heights (for "linear": a row with
-        a single finite height). A row of only dropouts stays NaN.
+        a single finite height, or rows of a single point). A row of only dropouts stays NaN.
 
     Examples
     --------
@@ -96,6 +97,11 @@ def detrend(
         )
     else:
         p = 1 if kind == "linear" else 0
+    if kind == "linear" and arr.shape[-1] < 2:
+        raise _core.InsufficientDataError(
+            f"z: kind='linear' needs at least 2 finite heights per row, got rows of "
+            f"{arr.shape[-1]} point (shape {arr.shape}); use kind='mean'"
+        )
     if kind == "plane" and arr.ndim != 2:
         raise _core.InvalidDataError(
             f"z: kind='plane' needs a 2-D scan, got an array of shape {arr.shape}"
@@ -103,6 +109,14 @@ def detrend(
     core_kind = "polynomial" if kind == "linear" else kind
     out = _core.detrend(arr, core_kind, p)
     return out.reshape(arr.shape)
+
+
+def _any_int(name: str, value: object, *, minimum: int) -> int:
+    """An integer ≥ ``minimum`` of any size: :func:`despike` clips its window and passes to
+    the profile, so a huge value means "the whole profile", not an error."""
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool) and int(value) > 2**62:
+        return int(value)
+    return positive_int(name, value, minimum=minimum)
 
 
 @dataclass(frozen=True, eq=False)
@@ -217,6 +231,9 @@ def despike(
     InvalidParameterError
         ``window`` even or < 3; ``threshold`` not finite and > 0; ``floor`` outside [0, 1];
         ``max_passes`` < 1.
+    InsufficientDataError
+        Rows of fewer than 3 points (no window fits). A row with fewer than 3 *finite*
+        heights among more points is returned unchanged.
 
     Examples
     --------
@@ -228,17 +245,22 @@ def despike(
     (1, 700)
     """
     arr = as_profiles("z", z)
-    w = positive_int("window", window, minimum=3)
+    w = _any_int("window", window, minimum=3)
     if w % 2 == 0:
         raise InvalidParameterError(f"window must be an odd number of samples, got {w}")
     k = positive("threshold", threshold)
     f = finite("floor", floor)
     if not 0.0 <= f <= 1.0:
         raise InvalidParameterError(f"floor must lie in [0, 1], got {f}")
-    passes = positive_int("max_passes", max_passes)
+    passes = _any_int("max_passes", max_passes, minimum=1)
+    cols = arr.shape[-1]
+    if cols < 3:
+        raise _core.InsufficientDataError(
+            f"z: rows of {cols} point{'s' if cols > 1 else ''} are too short to despike: the "
+            f"window (window={w}, clipped to the row length) needs at least 3 points per row"
+        )
     # The core clips the window to a row's finite count; clip here too, so that any Python int
     # fits the core's integer (the results are the same).
-    cols = arr.shape[-1]
     w_core = min(w, cols if cols % 2 else cols + 1)
     out, mask, removed, used = _core.despike(arr, w_core, k, f, min(passes, arr.size))
     return Despiked(

@@ -15,8 +15,14 @@ from rubbertrac_rs._validation import as_profiles, finite, positive, positive_in
 __all__ = ["PowerSpectrum", "power_spectrum"]
 
 _WINDOWS = ("boxcar", "hann", "hamming", "blackman")
-_DETRENDS = {"none": "none", None: "none", False: "none", "mean": "mean", "constant": "mean",
-             "linear": "linear"}
+_DETRENDS = {
+    "none": "none",
+    None: "none",
+    False: "none",
+    "mean": "mean",
+    "constant": "mean",
+    "linear": "linear",
+}
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,6 +198,13 @@ def power_spectrum(
             raise InvalidParameterError(f"noverlap must be < nperseg = {nps}, got {nov}")
         f, psd, seg, skipped, bridged = _core.psd_welch(arr, dx, nps, nov, window, trend, gap, frac)
     return PowerSpectrum(
-        f=f, psd=psd, method=method, window=window, nperseg=nps, n_segments=seg,
-        n_skipped=skipped, n_bridged=bridged, dx=dx,
+        f=f,
+        psd=psd,
+        method=method,
+        window=window,
+        nperseg=nps,
+        n_segments=seg,
+        n_skipped=skipped,
+        n_bridged=bridged,
+        dx=dx,
     )

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, Literal
 
@@ -33,6 +34,7 @@ DEFAULT_SUMMIT_SCALE = 1.0
 DEFAULT_SUMMIT_SHIFT = 0.0
 
 _FROZEN = "_frozen"
+_DETREND_KINDS = ("mean", "linear", "polynomial", "plane")
 
 
 class Track:
@@ -264,6 +266,10 @@ class Track:
             A constant or too short profile: no roughness to fit, ξ∥ longer than a profile
             (no summit window), fewer than 2 summits.
         """
+        if detrend is not None and not (isinstance(detrend, str) and detrend in _DETREND_KINDS):
+            raise InvalidParameterError(
+                f"detrend must be 'mean', 'linear', 'polynomial', 'plane' or None, got {detrend!r}"
+            )
         z, step = _heights_and_step(scan, dx)
         if detrend is not None:
             z = _detrend(z, detrend, degree)
@@ -351,7 +357,11 @@ def _normalised(heights: ArrayLike) -> tuple[NDArray[np.float64], float, float]:
     finite_vals = np.ascontiguousarray(flat[np.isfinite(flat)])
     if finite_vals.size == 0:
         raise InvalidDataError(f"heights: all {flat.size} values are NaN")
-    _, mean, sigma, skew, kurt = _core.height_moments(finite_vals)
+    try:
+        _, mean, sigma, skew, kurt = _core.height_moments(finite_vals)
+    except (InvalidDataError, InsufficientDataError) as e:
+        # The core names its argument z; the caller's is heights.
+        raise type(e)(re.sub(r"^z\b", "heights", str(e))) from None
     out = (finite_vals - mean) / sigma
     out.flags.writeable = False
     return out, float(skew), float(kurt)

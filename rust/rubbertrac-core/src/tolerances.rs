@@ -99,9 +99,11 @@ pub const FIT_MIN_SLOPE_SIGNIFICANCE: f64 = 3.0;
 pub const DESPIKE_SCALE_CAP: f64 = 2.0;
 
 /// Real FFT lengths L from which a single profile is transformed by the parallel
-/// [`crate::fft::LongRealFft`] instead of realfft on one core (measured on 2 cores: below this
-/// the fork-join and the strided column pass cost more than the second core saves).
-pub const LONG_FFT_MIN_LEN: usize = 1 << 17;
+/// [`crate::fft::LongRealFft`] instead of realfft on one core. Measured on 2 cores (one
+/// transform, best of 5, realfft time / parallel time): 0.8 at L = 5·10⁵, 1.3 at 10⁶, 1.7 at
+/// 2·10⁶, 1.8 … 2.0 from 4·10⁶ to 2·10⁷; below about 10⁶ the fork-join and the strided column pass
+/// cost what the second core saves.
+pub const LONG_FFT_MIN_LEN: usize = 1 << 20;
 
 /// Adjacent columns gathered into one contiguous block by the column pass of
 /// [`crate::fft::LongRealFft`] (each strided row access then reads this many complex values,
@@ -163,3 +165,16 @@ pub const FIT_EQ9_LM_MU0: f64 = 1e-3;
 pub const FIT_EQ9_LM_MU_MIN: f64 = 1e-12;
 /// See [`FIT_EQ9_LM_MU0`].
 pub const FIT_EQ9_LM_MU_MAX: f64 = 1e12;
+
+/// Most samples (rows · n heights, and the n/2 + 1 values of a discrete synthesis spectrum)
+/// [`crate::surface::synth`] produces in one call: 2³¹ heights are 16 GiB of f64, beyond any
+/// scan that is measured, so a larger request is a typo and is refused before allocating (the
+/// allocation itself is also fallible: a smaller request that does not fit in memory is refused
+/// too).
+pub const SYNTH_MAX_SAMPLES: usize = 1 << 31;
+
+/// Largest a at which [`crate::surface::synth::tail_integral`] evaluates the power series when
+/// it is requested explicitly (a larger a is refused): the terms grow like cosh a before they
+/// fall, so the error grows about as fast — measured against the contour, relative ≤ 1e-13 at
+/// a = 8, 2e-10 … 9e-10 at a = 20 (β from 1.01 to 2.99), ∞ beyond a ≈ 710.
+pub const IBETA_SERIES_FORCED_MAX_A: f64 = 20.0;

@@ -13,7 +13,10 @@
 //! Two passes, both parallel over chunks: the mean, then the sums of d, d², d³, d⁴ with
 //! d = z − z̄ ("corrected two-pass": the sum of d, zero in exact arithmetic, corrects the
 //! rounding of z̄). Summing powers of already-centred values avoids the catastrophic cancellation
-//! of the one-pass formulas Σz² − N z̄² on heights with a large offset.
+//! of the one-pass formulas Σz² − N z̄² on heights with a large offset. The heights are first
+//! divided by a power of two s near max |z| (exact; the moments are homogeneous, m_k(z) =
+//! s^k m_k(z/s)), so that neither the sums nor the fourth powers overflow or underflow for any
+//! finite heights (σ of ±1e200 is 1e200, not ∞).
 
 use rayon::prelude::*;
 
@@ -40,10 +43,10 @@ pub struct Moments {
     pub kurtosis: f64,
 }
 
-/// Sum and count of the finite values, in parallel.
-fn finite_sum(z: &[f64]) -> (f64, usize) {
+/// Sum of the finite values divided by `scale`, and their count, in parallel.
+fn finite_scaled_sum(z: &[f64], scale: f64) -> (f64, usize) {
     z.par_chunks(CHUNK)
-        .map(|c| c.iter().filter(|v| v.is_finite()).fold((0.0, 0usize), |(s, n), &v| (s + v, n + 1)))
+        .map(|c| c.iter().filter(|v| v.is_finite()).fold((0.0, 0usize), |(s, n), &v| (s + v / scale, n + 1)))
         .reduce(|| (0.0, 0), |a, b| (a.0 + b.0, a.1 + b.1))
 }
 
@@ -52,6 +55,18 @@ fn finite_max_abs(z: &[f64]) -> f64 {
     z.par_chunks(CHUNK)
         .map(|c| c.iter().filter(|v| v.is_finite()).fold(0.0f64, |m, &v| m.max(v.abs())))
         .reduce(|| 0.0, f64::max)
+}
+
+/// The power of two 2^e with 2^e ≤ x < 2^(e+1) for a normal x > 0, 2^−1022 for a subnormal x,
+/// 1 for x = 0: dividing finite heights by it is exact and maps max |z| into [2^−52, 2).
+fn power_of_two_scale(x: f64) -> f64 {
+    if x == 0.0 {
+        1.0
+    } else if x < f64::MIN_POSITIVE {
+        f64::MIN_POSITIVE
+    } else {
+        f64::from_bits(x.to_bits() & 0x7ff0_0000_0000_0000)
+    }
 }
 
 /// Moments (mean, σ, skewness, Pearson kurtosis) of the finite heights, pooled over all rows.
@@ -67,7 +82,11 @@ pub fn moments(z: Profiles) -> Result<Moments> {
 /// [`moments`] of a slice, already on the crate's pool (NaN are dropouts; ±inf must be excluded
 /// by the caller).
 pub(crate) fn moments_in_pool(data: &[f64]) -> Result<Moments> {
-    let (sum, n) = finite_sum(data);
+    // Moments are homogeneous: work on u = z/s (s a power of two near max |z|, exact) so that
+    // Σu and Σ(u − ū)⁴ cannot overflow or underflow, and scale σ and the mean back.
+    let max_abs = finite_max_abs(data);
+    let s = power_of_two_scale(max_abs);
+    let (sum, n) = finite_scaled_sum(data, s);
     if n == 0 {
         return Err(Error::data("z", format!("all {} heights are NaN (dropouts)", data.len())));
     }
@@ -81,7 +100,7 @@ pub(crate) fn moments_in_pool(data: &[f64]) -> Result<Moments> {
             let mut acc = (0.0, 0.0, 0.0, 0.0);
             for &v in c {
                 if v.is_finite() {
-                    let d = v - mean0;
+                    let d = v / s - mean0;
                     let d2 = d * d;
                     acc.0 += d;
                     acc.1 += d2;
@@ -99,18 +118,24 @@ pub(crate) fn moments_in_pool(data: &[f64]) -> Result<Moments> {
     let m2 = (r2 - c * c).max(0.0);
     let m3 = r3 - 3.0 * c * r2 + 2.0 * c * c * c;
     let m4 = r4 - 4.0 * c * r3 + 6.0 * c * c * r2 - 3.0 * c * c * c * c;
-    let sigma = m2.sqrt();
-    let scale = finite_max_abs(data);
-    if sigma <= CONSTANT_PROFILE_RTOL * scale || sigma == 0.0 {
+    let sigma_u = m2.sqrt();
+    if sigma_u <= CONSTANT_PROFILE_RTOL * (max_abs / s) || sigma_u == 0.0 {
         return Err(Error::insufficient(
             "z",
             format!(
-                "the {n} finite heights are constant (σ = {sigma:e}, max |z| = {scale:e}); \
-                 skewness and kurtosis are undefined"
+                "the {n} finite heights are constant (σ = {:e}, max |z| = {max_abs:e}); \
+                 skewness and kurtosis are undefined",
+                sigma_u * s
             ),
         ));
     }
-    Ok(Moments { count: n, mean: mean0 + c, sigma, skewness: m3 / (m2 * sigma), kurtosis: m4 / (m2 * m2) })
+    Ok(Moments {
+        count: n,
+        mean: (mean0 + c) * s,
+        sigma: sigma_u * s,
+        skewness: m3 / (m2 * sigma_u),
+        kurtosis: m4 / (m2 * m2),
+    })
 }
 
 /// A histogram of the finite heights with `bins` equal bins.
@@ -272,6 +297,32 @@ mod tests {
         assert!(matches!(moments(Profiles::single("z", &nan).unwrap()), Err(Error::InvalidData { .. })));
         let one = [f64::NAN, 1.0];
         assert!(matches!(moments(Profiles::single("z", &one).unwrap()), Err(Error::InsufficientData { .. })));
+    }
+
+    #[test]
+    fn huge_and_tiny_heights_have_exact_moments() {
+        // (±1e90)⁴ overflows, (±1e-90)⁴ underflows: the moments are homogeneous in z. Beyond
+        // MAX_ABS_HEIGHT `Profiles` refuses the heights; the kernel itself is exact up to f64::MAX.
+        let check = |a: f64, m: Moments| {
+            assert_eq!((m.mean, m.skewness), (0.0, 0.0), "a = {a:e}");
+            assert!((m.sigma / a - 1.0).abs() < 1e-15 && (m.kurtosis - 1.0).abs() < 1e-15, "{a:e}: {m:?}");
+        };
+        for a in [1e100, 1e90, 1e-90, 5e-324] {
+            let z: Vec<f64> = [a, -a].repeat(8);
+            check(a, moments(Profiles::single("z", &z).unwrap()).unwrap());
+        }
+        for a in [1e200, f64::MAX] {
+            let z: Vec<f64> = [a, -a].repeat(8);
+            check(a, parallel::install(|| moments_in_pool(&z)).unwrap());
+        }
+        let mut z: Vec<f64> = [1e200, -1e200].repeat(8);
+        z.push(1e200);
+        let m = parallel::install(|| moments_in_pool(&z)).unwrap();
+        let scaled: Vec<f64> = z.iter().map(|v| v / 1e200).collect();
+        let (mean, s, sk, ku) = naive(&scaled);
+        assert!((m.mean / (mean * 1e200) - 1.0).abs() < 1e-14);
+        assert!((m.sigma / (s * 1e200) - 1.0).abs() < 1e-14);
+        assert!((m.skewness - sk).abs() < 1e-14 && (m.kurtosis - ku).abs() < 1e-14);
     }
 
     #[test]

@@ -250,21 +250,31 @@ fn detrend_plane(z: &Profiles, out: &mut [f64]) -> Result<()> {
 /// The heights with `trend` removed (row by row, except [`Trend::Plane`]); NaN stays NaN.
 ///
 /// # Errors
-/// * [`Error::InvalidParameter`] — a degree ≥ the points per profile or > [`DETREND_MAX_DEGREE`].
+/// * [`Error::InvalidParameter`] — a [`Trend::Polynomial`] degree ≥ the points per profile or
+///   > [`DETREND_MAX_DEGREE`].
 /// * [`Error::InvalidData`] — every height NaN; [`Trend::Plane`] on fewer than 2 rows or columns.
 /// * [`Error::InsufficientData`] — a row with some, but no more finite heights than the degree,
 ///   or a singular least-squares system. A row of only NaN stays NaN.
 pub fn detrend(z: Profiles, trend: Trend) -> Result<Vec<f64>> {
+    // Only a polynomial's degree is the caller's; a mean (degree 0) fits any row, and a plane
+    // checks the scan's shape itself (`detrend_plane`).
     let degree = match trend {
-        Trend::Mean => 0,
+        Trend::Mean | Trend::Plane => 0,
         Trend::Polynomial(p) => p,
-        Trend::Plane => 1,
     };
     if degree > DETREND_MAX_DEGREE {
         return Err(Error::parameter("degree", degree, "at most 32"));
     }
     if degree >= z.cols() {
-        return Err(Error::parameter("degree", degree, "less than the number of points per profile"));
+        return Err(Error::InvalidParameter {
+            name: "degree",
+            value: degree.to_string(),
+            expected: if degree == 1 {
+                "less than the number of points per profile (a line needs rows of at least 2 points)"
+            } else {
+                "less than the number of points per profile"
+            },
+        });
     }
     if z.count_finite() == 0 {
         return Err(Error::data("z", format!("all {} heights are NaN (dropouts)", z.as_slice().len())));
@@ -666,6 +676,10 @@ mod tests {
         assert!(despike(p, &bad).is_err());
         let bad = DespikeOptions { floor: 1.5, ..Default::default() };
         assert!(despike(p, &bad).is_err());
+        // A plane of a one-column scan is a shape problem of z, not a degree it never had.
+        let col = [0.0; 5];
+        let e = detrend(Profiles::new("z", &col, 5, 1).unwrap(), Trend::Plane).unwrap_err();
+        assert!(matches!(e, Error::InvalidData { name: "z", .. }), "{e}");
         let nan = [f64::NAN, 1.0, f64::NAN, f64::NAN];
         assert!(detrend(Profiles::single("z", &nan).unwrap(), Trend::Polynomial(1)).is_err());
     }

@@ -36,7 +36,13 @@ use std::sync::OnceLock;
 
 use crate::error::{check_fractal_dimension, check_positive, Error, Result};
 use crate::parallel;
-use crate::tolerances::{IBETA_CONTOUR_PANELS, IBETA_SERIES_MAX_A, IBETA_SERIES_MAX_TERMS};
+use crate::tolerances::{
+    IBETA_CONTOUR_PANELS, IBETA_SERIES_FORCED_MAX_A, IBETA_SERIES_MAX_A, IBETA_SERIES_MAX_TERMS,
+    SYNTH_MAX_SAMPLES,
+};
+
+/// [`SYNTH_MAX_SAMPLES`] in words, for the error messages (checked by a test).
+const SYNTH_MAX_SAMPLES_TEXT: &str = "at most 2^31 = 2147483648 samples per call";
 
 /// The shape of the synthesis spectrum.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,7 +100,8 @@ pub enum TailMethod {
     /// The power series for a ≤ [`IBETA_SERIES_MAX_A`], the rotated contour above (the
     /// switch measured: see [`IBETA_SERIES_MAX_A`]).
     Auto,
-    /// The power series at any a (loses ~ log10(cosh a) digits: for testing).
+    /// The power series, for a ≤ [`IBETA_SERIES_FORCED_MAX_A`] (it loses ~ log10(cosh a)
+    /// digits, and overflows beyond a ≈ 710; a larger a is refused): for testing.
     Series,
     /// The rotated contour at any a (inaccurate for a < 1: for testing).
     Contour,
@@ -133,7 +140,8 @@ pub enum TailMethod {
 /// ~1e-11 at a ≥ 1e5).
 ///
 /// # Errors
-/// β outside (1, 3) (the integral diverges), a negative or NaN.
+/// β outside (1, 3) (the integral diverges), a negative or NaN; with [`TailMethod::Series`],
+/// a above [`IBETA_SERIES_FORCED_MAX_A`] (or infinite).
 pub fn tail_integral(beta: f64, a: f64, method: TailMethod) -> Result<f64> {
     let t = TailIntegral::new(beta)?;
     if a.is_nan() || a < 0.0 {
@@ -141,7 +149,17 @@ pub fn tail_integral(beta: f64, a: f64, method: TailMethod) -> Result<f64> {
     }
     Ok(match method {
         TailMethod::Auto => t.eval(a),
-        TailMethod::Series => t.series(a),
+        TailMethod::Series => {
+            if a > IBETA_SERIES_FORCED_MAX_A {
+                return Err(Error::parameter(
+                    "a",
+                    a,
+                    "in [0, 20] for method 'series' (its terms grow like cosh a: use 'auto' or \
+                     'contour' above)",
+                ));
+            }
+            t.series(a)
+        }
         TailMethod::Contour => t.contour(a),
     })
 }
@@ -381,12 +399,15 @@ impl SelfAffineSpectrum {
     /// m = 0..=n/2, with S_0 = 0 (the synthesised track has zero mean).
     ///
     /// # Errors
-    /// n < 2, dx not finite and > 0.
+    /// n < 2 or > [`SYNTH_MAX_SAMPLES`], dx not finite and > 0, the n/2 + 1 values not fitting
+    /// in memory.
     pub fn discrete_psd(&self, n: usize, dx: f64) -> Result<Vec<f64>> {
         check_length(n)?;
         check_positive("dx", dx)?;
         let df = 1.0 / (n as f64 * dx);
-        Ok((0..=n / 2).map(|m| if m == 0 { 0.0 } else { self.psd(m as f64 * df) }).collect())
+        let mut s = try_vec("n", n, n / 2 + 1)?;
+        s.extend((0..=n / 2).map(|m| if m == 0 { 0.0 } else { self.psd(m as f64 * df) }));
+        Ok(s)
     }
 }
 
@@ -394,7 +415,22 @@ fn check_length(n: usize) -> Result<()> {
     if n < 2 {
         return Err(Error::parameter("n", n, ">= 2"));
     }
+    if n > SYNTH_MAX_SAMPLES {
+        return Err(Error::parameter("n", n, SYNTH_MAX_SAMPLES_TEXT));
+    }
     Ok(())
+}
+
+/// An empty vector with room for `len` values, or an error naming `name` (= `value`) if the
+/// allocation fails: a request that does not fit in memory is refused instead of aborting.
+fn try_vec<T>(name: &'static str, value: usize, len: usize) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len).map_err(|_| Error::InvalidParameter {
+        name,
+        value: value.to_string(),
+        expected: "small enough that the synthesis fits in memory",
+    })?;
+    Ok(v)
 }
 
 /// `rows` random tracks of `n` points at spacing `dx` with the spectrum `spec`, row-major.
@@ -403,33 +439,51 @@ fn check_length(n: usize) -> Result<()> {
 /// synthesised in parallel on the crate's pool.
 ///
 /// # Errors
-/// n < 2, rows = 0, dx not finite and > 0, rows·n overflowing memory sizes.
+/// n < 2, rows = 0, dx not finite and > 0, rows·n above [`SYNTH_MAX_SAMPLES`] or not fitting
+/// in memory (all checked before any work; the output is allocated fallibly, so a size within
+/// the limit that does not fit is an error too, not an abort).
 pub fn synthesize(spec: &SelfAffineSpectrum, n: usize, dx: f64, rows: usize, seed: u64) -> Result<Vec<f64>> {
-    check_length(n)?;
+    if n < 2 {
+        return Err(Error::parameter("n", n, ">= 2"));
+    }
     check_positive("dx", dx)?;
     if rows == 0 {
         return Err(Error::parameter("rows", rows, ">= 1"));
     }
-    let total = rows.checked_mul(n).filter(|&t| t <= isize::MAX as usize / 8).ok_or_else(|| {
-        Error::parameter("rows·n", format!("{rows}·{n}"), "an array size that fits in memory")
-    })?;
+    if rows == 1 {
+        check_length(n)?;
+    }
+    let total =
+        rows.checked_mul(n).filter(|&t| t <= SYNTH_MAX_SAMPLES).ok_or_else(|| Error::InvalidParameter {
+            name: "rows",
+            value: format!("rows = {rows} with n = {n} (rows·n = {})", rows as u128 * n as u128),
+            expected: "such that rows·n is at most 2^31 = 2147483648 samples per call",
+        })?;
+    // The largest buffers first (output, one generator per row), so that a size that does not
+    // fit fails before the smaller ones are built.
+    let (arg, value) = if rows == 1 { ("n", n) } else { ("rows", rows) };
+    let mut out: Vec<f64> = try_vec(arg, value, total)?;
+    out.resize(total, 0.0);
+    let mut streams = try_vec(arg, value, rows)?;
     let df = 1.0 / (n as f64 * dx);
     let s = spec.discrete_psd(n, dx)?;
     let nyquist = if n % 2 == 0 { Some(n / 2) } else { None };
-    let amp: Vec<f64> = s
-        .iter()
-        .enumerate()
-        .map(|(m, &v)| if Some(m) == nyquist { (v * df).sqrt() } else { (v * df / 4.0).sqrt() })
-        .collect();
+    let mut amp = try_vec("n", n, s.len())?;
+    amp.extend(s.iter().enumerate().map(|(m, &v)| {
+        if Some(m) == nyquist {
+            (v * df).sqrt()
+        } else {
+            (v * df / 4.0).sqrt()
+        }
+    }));
+    drop(s);
 
-    let mut streams = Vec::with_capacity(rows);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     for _ in 0..rows {
         streams.push(rng.clone());
         rng.jump();
     }
     let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(n);
-    let mut out = vec![0.0; total];
     let status: Result<()> = parallel::install(|| {
         out.par_chunks_mut(n).zip(streams.into_par_iter()).try_for_each_init(
             || (plan.make_input_vec(), plan.make_scratch_vec()),
@@ -608,5 +662,41 @@ mod tests {
         assert!(synthesize(&s, 10, 0.0, 1, 0).is_err());
         assert!(synthesize(&s, 10, 1.0, 0, 0).is_err());
         assert!(synthesize(&s, usize::MAX, 1.0, 2, 0).is_err());
+    }
+
+    #[test]
+    fn sizes_beyond_the_limit_are_refused_before_allocating() {
+        assert_eq!(SYNTH_MAX_SAMPLES, 2_147_483_648, "update SYNTH_MAX_SAMPLES_TEXT and messages");
+        let s = SelfAffineSpectrum::new(2.3, 1e-3, 4e-3, SpectrumModel::Eq8).unwrap();
+        let name = |e: Error| match e {
+            Error::InvalidParameter { name, .. } => name,
+            other => panic!("{other}"),
+        };
+        for (n, rows, arg) in [
+            (1usize << 50, 1usize, "n"),
+            (1 << 20, 1 << 30, "rows"),
+            (100, 1 << 50, "rows"),
+            (1 << 40, 2, "rows"),
+        ] {
+            assert_eq!(name(synthesize(&s, n, 1e-4, rows, 0).unwrap_err()), arg, "n={n} rows={rows}");
+        }
+        assert_eq!(name(s.discrete_psd(1 << 50, 1e-4).unwrap_err()), "n");
+        assert!(s.discrete_psd(SYNTH_MAX_SAMPLES + 1, 1e-4).unwrap_err().to_string().contains("2^31"));
+    }
+
+    #[test]
+    fn forced_series_is_refused_beyond_its_range() {
+        assert_eq!(IBETA_SERIES_FORCED_MAX_A, 20.0, "update the message of tail_integral");
+        let a = IBETA_SERIES_FORCED_MAX_A;
+        for beta in [1.01, 2.0, 2.99] {
+            let t = TailIntegral::new(beta).unwrap();
+            let (s, c) = (tail_integral(beta, a, TailMethod::Series).unwrap(), t.contour(a));
+            assert!((s / c - 1.0).abs() < 5e-9, "β={beta}: {s} vs {c}");
+        }
+        for a in [a * 1.01, 1e3, f64::INFINITY] {
+            let e = tail_integral(2.0, a, TailMethod::Series).unwrap_err();
+            assert!(matches!(e, Error::InvalidParameter { name: "a", .. }), "{e}");
+            assert!(tail_integral(2.0, a, TailMethod::Auto).unwrap().is_finite());
+        }
     }
 }

@@ -47,7 +47,7 @@ fn fit_hdc<'py>(
     Ok(fit_tuple(fit))
 }
 
-/// I_β(a) = ∫₁^∞ u^(−β)(1 − cos au) du by `method` "auto", "series" or "contour".
+/// I_β(a) = ∫₁^∞ u^(−β)(1 − cos au) du by `method` "auto", "series" (a ≤ 20) or "contour".
 #[pyfunction]
 #[pyo3(signature = (beta, a, method="auto"))]
 fn tail_integral(beta: f64, a: f64, method: &str) -> PyResult<f64> {
