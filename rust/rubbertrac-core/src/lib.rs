@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod error;
+pub mod fft;
 pub mod parallel;
 pub mod surface;
 pub mod tolerances;

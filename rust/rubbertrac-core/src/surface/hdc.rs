@@ -22,8 +22,11 @@
 //! inverse is its forward transform) give every lag exactly (to rounding). A profile without dropouts needs
 //! only Z: the two mask terms are prefix sums of q and N_k = N − k.
 //!
-//! The buffers are reused so that the working memory of one long profile is three FFT-sized
-//! arrays (about 6× the input for all lags) and one FFT plan (about 3×) besides the outputs.
+//! A single profile with L ≥ [`LONG_FFT_MIN_LEN`] is transformed by the parallel real FFT of
+//! [`crate::fft`] (realfft runs one transform on one core): two FFT-sized buffers (each L reals,
+//! about 4× the input for all lags together) and O(√L) twiddles besides the outputs (2×), see
+//! `long_row_fft`. Rows of a scan and shorter profiles use realfft, one row per thread, with a
+//! reused workspace of three FFT-sized arrays and one plan.
 
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
@@ -32,8 +35,9 @@ use std::sync::Arc;
 
 use super::{finite_mean, smooth_length, Profiles};
 use crate::error::{Error, Result};
+use crate::fft::LongRealFft;
 use crate::parallel;
-use crate::tolerances::HDC_DIRECT_WORK_FACTOR;
+use crate::tolerances::{HDC_DIRECT_WORK_FACTOR, LONG_FFT_MIN_LEN};
 
 /// Elementwise loops over at least this many values run in parallel.
 const PAR_LEN: usize = 1 << 15;
@@ -73,12 +77,16 @@ pub struct Hdc {
 
 impl Hdc {
     /// Turns pooled pair sums (in place) and counts into C_z.
-    fn from_sums(lags: Lags, mut sums: Vec<f64>, counts: Vec<f64>) -> Result<Self> {
-        let count: Vec<i64> = counts.iter().map(|&c| c.round().max(0.0) as i64).collect();
-        drop(counts);
-        // Rounding can leave a tiny negative sum at a lag where all differences vanish.
-        sums.iter_mut().zip(&count).for_each(|(s, &n)| *s = if n == 0 { f64::NAN } else { s.max(0.0) / n as f64 });
-        if count.iter().all(|&n| n == 0) {
+    fn from_sums(lags: Lags, mut sums: Vec<f64>, count: Vec<i64>) -> Result<Self> {
+        // In parallel (inside the crate's pool): a long profile has millions of lags.
+        let all_zero = parallel::install(|| {
+            // Rounding can leave a tiny negative sum at a lag where all differences vanish.
+            sums.par_iter_mut()
+                .zip(count.par_iter())
+                .for_each(|(s, &n)| *s = if n == 0 { f64::NAN } else { s.max(0.0) / n as f64 });
+            count.par_iter().all(|&n| n == 0)
+        });
+        if all_zero {
             return Err(Error::insufficient(
                 "z",
                 "no pair of finite heights at any requested lag (too many dropouts or too short)",
@@ -86,6 +94,11 @@ impl Hdc {
         }
         Ok(Hdc { lags, cz: sums, count })
     }
+}
+
+/// Pair counts accumulated in f64 (exact integers below 2^53) as integers.
+fn to_counts(counts: &[f64]) -> Vec<i64> {
+    counts.par_iter().map(|&c| c.round().max(0.0) as i64).collect()
 }
 
 fn check_input(z: &Profiles) -> Result<()> {
@@ -138,7 +151,8 @@ pub fn height_difference_correlation_at(z: Profiles, lags: &[usize]) -> Result<H
     let fft_cost = HDC_DIRECT_WORK_FACTOR * l * l.log2();
     let (sums, counts) = parallel::install(|| {
         if direct_cost <= fft_cost {
-            direct_sums(&z, lags)
+            let (s, c) = direct_sums(&z, lags);
+            (s, to_counts(&c))
         } else {
             let (s, c) = fft_sums(&z, last);
             (lags.iter().map(|&k| s[k - 1]).collect(), lags.iter().map(|&k| c[k - 1]).collect())
@@ -390,18 +404,137 @@ fn row_fft(row: &[f64], k_max: usize, ws: &mut Workspace, sink: &mut impl RowSin
     sink.counts(&ws.spec_b[1..=k_top], scale);
 }
 
+/// Pair sums and counts of one long profile at lags 1..=k_max by the parallel real FFT of
+/// [`crate::fft`], with two FFT-sized buffers A and B (each L reals, as n = L/2 complex values)
+/// besides the outputs:
+///
+/// ```text
+/// A ← M = FFT(m);  B ← Q = FFT(q), then B ← (2 Re(M̄ Q), |M|²)
+/// A ← Z = FFT(z⁰), then A ← (Ŝ, N̂) = (B.re − 2|Z|², B.im)
+/// B ← even(Ŝ);  B ← FFT(B) = L·s_k → sums;   B ← even(N̂);  free A;  B ← FFT(B) = L·N_k → counts
+/// ```
+///
+/// The inputs are packed by the transforms themselves and the pointwise products run inside the
+/// last pass of the transform ([`LongRealFft::process_real_then`]). Bins 0 and n (real, sharing
+/// position 0) are carried as scalars. Without dropouts only Z is transformed and the mask terms
+/// are prefix sums, as in [`row_fft`].
+fn long_row_fft(row: &[f64], k_max: usize, plan: &LongRealFft) -> (Vec<f64>, Vec<i64>) {
+    let n = row.len();
+    let k_top = k_max.min(n.saturating_sub(1));
+    // Partial sums of fixed chunks, added in order: the same mean whatever the thread count.
+    let parts: Vec<(f64, usize)> = row
+        .par_chunks(PAR_LEN)
+        .map(|c| c.iter().filter(|v| v.is_finite()).fold((0.0, 0usize), |(s, m), &v| (s + v, m + 1)))
+        .collect();
+    let (sum, n_finite) = parts.iter().fold((0.0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+    if n_finite < 2 {
+        return (vec![0.0; k_max], vec![0; k_max]);
+    }
+    let mean = sum / n_finite as f64;
+    let scale = 1.0 / plan.len() as f64;
+    let centred = move |v: f64| if v.is_finite() { v - mean } else { 0.0 };
+    // The buffers have the plan's length and the row fits (L ≥ n + k_max), so the transforms
+    // cannot fail; a failure would be a bug here.
+    let ok = |r: Result<()>| debug_assert!(r.is_ok(), "parallel FFT: {r:?}");
+    let mut sums = vec![0.0; k_max];
+    let mut counts = vec![0i64; k_max];
+    // L·N_k is an integer to rounding (|error| ≪ ½) and ≥ 0: adding ½ and truncating rounds it
+    // (a cast, where `f64::round` is a libm call without SSE4.1).
+    let count = move |c: Complex<f64>| (c.re * scale + 0.5).max(0.0) as i64;
+
+    let mut a = plan.make_buffer();
+    if n_finite == n {
+        ok(plan.process_real(row, centred, &mut a));
+        let (z0, zn) = (a[0].re, a[0].im);
+        par_each(&mut a, |c| *c = Complex::new(c.norm_sqr(), 0.0));
+        a[0] = Complex::new(z0 * z0, 0.0);
+        let mut b = plan.make_buffer();
+        ok(plan.even_extension(&a, |c| c.re, zn * zn, &mut b));
+        drop(a);
+        ok(plan.process(&mut b));
+        ok(plan.extract(&b, 1, &mut sums[..k_top], |c| c.re * scale));
+        drop(b);
+        // s_k = Σ_{i<n−k} q_i + Σ_{i≥k} q_i − 2 C_k with the prefix sums p of q = (z⁰)².
+        let mut p = Vec::with_capacity(n + 1);
+        p.push(0.0);
+        let mut acc = 0.0;
+        for &v in row {
+            let c = centred(v);
+            acc += c * c;
+            p.push(acc);
+        }
+        let p = &p;
+        sums[..k_top].par_chunks_mut(PAR_LEN).enumerate().for_each(|(c, s)| {
+            for (j, s) in s.iter_mut().enumerate() {
+                let k = c * PAR_LEN + j + 1;
+                *s = p[n - k] + (p[n] - p[k]) - 2.0 * *s;
+            }
+        });
+        counts[..k_top].par_iter_mut().enumerate().for_each(|(j, c)| *c = (n - j - 1) as i64);
+        return (sums, counts);
+    }
+
+    // A ← M = FFT(m); B ← Q = FFT(q), then B ← (2 Re(M̄ Q), |M|²).
+    ok(plan.process_real(row, |v| if v.is_finite() { 1.0 } else { 0.0 }, &mut a));
+    let mut b = plan.make_buffer();
+    let q = move |v: f64| {
+        let c = centred(v);
+        c * c
+    };
+    ok(plan.process_real_then(row, q, &mut b, &mut a, |q, m| {
+        *q = Complex::new(2.0 * (m.conj() * *q).re, m.norm_sqr());
+    }));
+    let (m0, mn, q0, qn) = (a[0].re, a[0].im, b[0].re, b[0].im);
+    b[0] = Complex::new(2.0 * m0 * q0, m0 * m0);
+    let (p_n, n_n) = (2.0 * mn * qn, mn * mn);
+    // A ← Z = FFT(z⁰), then A ← (Ŝ, N̂) = (2 Re(M̄ Q) − 2|Z|², |M|²).
+    ok(plan.process_real_then(row, centred, &mut a, &mut b, |zc, pn| {
+        *zc = Complex::new(pn.re - 2.0 * zc.norm_sqr(), pn.im);
+    }));
+    let (z0, zn) = (a[0].re, a[0].im);
+    a[0] = Complex::new(b[0].re - 2.0 * z0 * z0, b[0].im);
+    let s_n = p_n - 2.0 * zn * zn;
+    // Inverse transforms of the real, even spectra by forward transforms of their even extensions.
+    ok(plan.even_extension(&a, |c| c.re, s_n, &mut b));
+    ok(plan.process(&mut b));
+    ok(plan.extract(&b, 1, &mut sums[..k_top], |c| c.re * scale));
+    ok(plan.even_extension(&a, |c| c.im, n_n, &mut b));
+    drop(a);
+    ok(plan.process(&mut b));
+    ok(plan.extract(&b, 1, &mut counts[..k_top], count));
+    (sums, counts)
+}
+
+/// `f` on every value, in parallel.
+fn par_each(a: &mut [Complex<f64>], f: impl Fn(&mut Complex<f64>) + Sync) {
+    a.par_chunks_mut(PAR_LEN).for_each(|a| a.iter_mut().for_each(&f));
+}
+
 /// Pooled pair sums and counts at lags 1..=k_max (index = lag − 1) by FFT.
-fn fft_sums(z: &Profiles, k_max: usize) -> (Vec<f64>, Vec<f64>) {
+fn fft_sums(z: &Profiles, k_max: usize) -> (Vec<f64>, Vec<i64>) {
+    fft_sums_with(z, k_max, LONG_FFT_MIN_LEN)
+}
+
+/// [`fft_sums`] with the FFT length from which a single profile takes the parallel transform.
+fn fft_sums_with(z: &Profiles, k_max: usize, long_min_len: usize) -> (Vec<f64>, Vec<i64>) {
     let l = smooth_length(z.cols() + k_max);
     if z.rows() == 1 {
+        // The parallel transform needs an even length: the smallest even 7-smooth one.
+        let l_even = if l % 2 == 0 { l } else { 2 * smooth_length((z.cols() + k_max).div_ceil(2)) };
+        if l_even >= long_min_len {
+            if let Ok(plan) = LongRealFft::new(l_even) {
+                return long_row_fft(z.row(0), k_max, &plan);
+            }
+        }
         let mut ws = Workspace::new(l);
         let mut sink = Collect::default();
         row_fft(z.row(0), k_max, &mut ws, &mut sink, true);
         drop(ws);
         if sink.sums.is_empty() {
-            return (vec![0.0; k_max], vec![0.0; k_max]);
+            return (vec![0.0; k_max], vec![0; k_max]);
         }
-        return (sink.sums, sink.counts);
+        let counts = to_counts(&sink.counts);
+        return (sink.sums, counts);
     }
     let rows: Vec<&[f64]> = z.iter_rows().collect();
     let empty = || Accumulate { sums: vec![0.0; k_max], counts: vec![0.0; k_max] };
@@ -420,7 +553,8 @@ fn fft_sums(z: &Profiles, k_max: usize) -> (Vec<f64>, Vec<f64>) {
             a.counts.iter_mut().zip(&b.counts).for_each(|(x, y)| *x += y);
             a
         });
-    (acc.sums, acc.counts)
+    let counts = to_counts(&acc.counts);
+    (acc.sums, counts)
 }
 
 #[cfg(test)]
@@ -467,7 +601,11 @@ mod tests {
                 assert_eq!(all.count[j] as u64, c, "count rows={rows} cols={cols} k={k}");
                 if c > 0 {
                     let want = s / c as f64;
-                    assert!((all.cz[j] - want).abs() <= 1e-9 * want.max(1e-12), "k={k}: {} vs {want}", all.cz[j]);
+                    assert!(
+                        (all.cz[j] - want).abs() <= 1e-9 * want.max(1e-12),
+                        "k={k}: {} vs {want}",
+                        all.cz[j]
+                    );
                 }
             }
             for (j, &k) in lags.iter().enumerate() {
@@ -475,6 +613,61 @@ mod tests {
                 assert_eq!(direct.1[j], c as f64);
                 assert!((direct.0[j] - s).abs() <= 1e-12 * s.max(1e-300));
             }
+        }
+    }
+
+    fn assert_close(a: &(Vec<f64>, Vec<i64>), b: &(Vec<f64>, Vec<i64>), what: &str) {
+        assert_eq!(a.1, b.1, "{what}: counts");
+        let top = b.0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (k, (x, y)) in a.0.iter().zip(&b.0).enumerate() {
+            assert!((x - y).abs() <= 1e-12 * top, "{what}: lag {}: {x} vs {y}", k + 1);
+        }
+    }
+
+    #[test]
+    fn parallel_long_path_matches_realfft_path_and_bruteforce() {
+        // Small profiles forced onto the parallel path (threshold 0): with and without dropouts,
+        // even and odd padded lengths, partial lag ranges, nearly all NaN.
+        for &(cols, drop, k_max) in
+            &[(50, 0, 49), (97, 5, 96), (200, 3, 120), (1001, 7, 1000), (1001, 0, 17), (64, 2, 63)]
+        {
+            let z = sample(1, cols, drop);
+            let p = Profiles::new("z", &z, 1, cols).unwrap();
+            let par = parallel::install(|| fft_sums_with(&p, k_max, 0));
+            let seq = parallel::install(|| fft_sums_with(&p, k_max, usize::MAX));
+            assert_close(&par, &seq, &format!("cols={cols} drop={drop}"));
+            let top = (1..cols).map(|k| brute(&z, 1, cols, k).0).fold(0.0, f64::max);
+            for k in 1..=k_max {
+                let (s, c) = brute(&z, 1, cols, k);
+                assert_eq!(par.1[k - 1], c as i64, "cols={cols} k={k}");
+                assert!((par.0[k - 1] - s).abs() <= 1e-12 * top.max(s), "cols={cols} k={k}");
+            }
+        }
+        let mut z = vec![f64::NAN; 300];
+        z[7] = 1.0;
+        let p = Profiles::single("z", &z).unwrap();
+        assert_eq!(parallel::install(|| fft_sums_with(&p, 10, 0)), (vec![0.0; 10], vec![0; 10]));
+    }
+
+    #[test]
+    fn hdc_of_long_profile_with_dropouts_matches_bruteforce() {
+        // Above LONG_FFT_MIN_LEN: the public call takes the parallel transform.
+        let cols = LONG_FFT_MIN_LEN / 2 + 1234;
+        let z = sample(1, cols, 20);
+        let p = Profiles::single("z", &z).unwrap();
+        let all = height_difference_correlation(p, cols - 1).unwrap();
+        let seq = parallel::install(|| fft_sums_with(&p, cols - 1, usize::MAX));
+        let par = parallel::install(|| fft_sums(&p, cols - 1));
+        assert_close(&par, &seq, "long profile");
+        for k in [1, 2, 3, 100, 4321, cols / 2, cols - 2, cols - 1] {
+            let (s, c) = brute(&z, 1, cols, k);
+            assert_eq!(all.count[k - 1] as u64, c, "k={k}");
+            if c == 0 {
+                assert!(all.cz[k - 1].is_nan());
+                continue;
+            }
+            let want = s / c as f64;
+            assert!((all.cz[k - 1] - want).abs() <= 1e-9 * want, "k={k}: {} vs {want}", all.cz[k - 1]);
         }
     }
 
