@@ -3,9 +3,12 @@
 //! Kept in one place so that a reader can see, and a maintainer can change, every numerical
 //! choice that is not physics.
 
-/// Below this many lags × points, [`crate::surface::hdc`] sums pairs directly instead of by FFT
-/// (direct summation costs `n_lags · N`, the FFT path about `25 · N log2 N` flops).
-pub const HDC_DIRECT_WORK_FACTOR: f64 = 25.0;
+/// [`crate::surface::hdc::height_difference_correlation_at`] sums pairs directly when
+/// `n_lags · N ≤ factor · L log2 L` (L the FFT length, ≈ 2N), else takes the lags from the
+/// all-lag FFT. Measured on the 2-core machine (N = 10⁴…10⁶, 6 % dropouts): the FFT of all lags
+/// costs as much as 65–115 directly summed lags, about 4–6 log2 L; factor 2 puts the switch at
+/// ≈ 4 log2 L lags.
+pub const HDC_DIRECT_WORK_FACTOR: f64 = 2.0;
 
 /// Relative tolerance of 1-D minimisations in the self-affine fits (breakpoint in log λ).
 pub const FIT_BREAK_XTOL: f64 = 1e-10;

@@ -143,34 +143,5 @@ pub fn summits(z: Profiles, dx: f64, window: f64) -> Result<Summits> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn summits_of_a_known_profile() {
-        // Two rows of 7 with window 3: windows [0,3), [3,6); the last sample is dropped.
-        let nan = f64::NAN;
-        let z = [0.0, 2.0, 1.0, 5.0, nan, 3.0, 100.0, 1.0, nan, nan, -1.0, 0.0, 4.0, -100.0];
-        let p = Profiles::new("z", &z, 2, 7).unwrap();
-        let s = summits(p, 1.0, 3.0).unwrap();
-        let mean = z.iter().filter(|v| v.is_finite()).sum::<f64>() / 11.0;
-        // Row 1, window 0 has 1 finite of 3 (< 50 %): skipped.
-        let want = [2.0 - mean, 5.0 - mean, 4.0 - mean];
-        assert_eq!(s.heights.len(), 3);
-        for (a, b) in s.heights.iter().zip(want) {
-            assert!((a - b).abs() < 1e-12);
-        }
-        assert_eq!((s.windows, s.skipped, s.window), (4, 1, 3));
-    }
-
-    #[test]
-    fn bad_windows_are_errors() {
-        let z: Vec<f64> = (0..10).map(|i| (i as f64).sin()).collect();
-        let p = Profiles::single("z", &z).unwrap();
-        assert!(summits(p, 1.0, 1.4).is_err());
-        assert!(summits(p, 1.0, 11.0).is_err());
-        assert!(summits(p, 0.0, 2.0).is_err());
-        assert!(summits(p, 1.0, 6.0).is_err(), "one window only");
-        assert!(summits(p, 1.0, 5.0).is_ok());
-    }
-}
+#[path = "tests/summits.rs"]
+mod tests;
