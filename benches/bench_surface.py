@@ -71,16 +71,24 @@ def np_periodogram_bridged(z: np.ndarray) -> np.ndarray:
 
 
 def peak_memory_ratio(case: str, shape: tuple[int, ...]) -> float:
-    """Peak RSS growth of one call of ours, in a fresh interpreter, ÷ the input's bytes."""
+    """Peak RSS growth of one call of ours, in a fresh interpreter, ÷ the input's bytes.
+
+    The kernel's peak is read from VmHWM after resetting it (``/proc/self/clear_refs``), so the
+    temporaries that built the input do not hide it; the baseline is VmRSS just before the call.
+    """
     code = f"""
-import resource, numpy as np, rubbertrac_rs as rt, sys
+import numpy as np, rubbertrac_rs as rt, sys
 sys.path.insert(0, {str(ROOT / "benches")!r})
 from bench_surface import profile, DX
+def status(key):
+    for line in open("/proc/self/status"):
+        if line.startswith(key):
+            return int(line.split()[1]) * 1024
 z = profile({shape!r}, 0.05)
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+open("/proc/self/clear_refs", "w").write("5")
+base = status("VmRSS")
 out = {case}
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print((peak - base) * 1024 / z.nbytes)
+print((status("VmHWM") - base) / z.nbytes)
 """
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return float(res.stdout.strip().splitlines()[-1])
