@@ -24,32 +24,35 @@ MAX_ABS_HEIGHT = 1e100
 
 
 def as_float_array(
-    name: str, value: Any, *, ndim: tuple[int, ...] | None = None
+    name: str,
+    value: Any,
+    *,
+    ndim: tuple[int, ...] | None = None,
+    allow_empty: bool = False,
+    error: type[InvalidDataError] | type[InvalidParameterError] = InvalidDataError,
 ) -> NDArray[np.float64]:
     """``value`` as a C-contiguous float64 array, converted at most once.
 
     A C-contiguous float64 array is returned as is (no copy), so the Rust core borrows the
     caller's memory. Other real dtypes and layouts are converted once; complex, object, string
-    and boolean data are refused.
+    and boolean data are refused with ``error`` (for heights InvalidDataError; for an
+    argument such as a lag, InvalidParameterError). The masked points of a masked array become
+    NaN, i.e. dropouts (SurfaceTopography's convention for undefined data).
     """
     if isinstance(value, np.ma.MaskedArray):
-        # masked points are dropouts (SurfaceTopography's convention for undefined data)
-        if value.dtype.kind not in "fiu":
-            raise InvalidDataError(
-                f"{name}: expected real numbers, got an array of dtype {value.dtype}"
-            )
-        value = np.ma.filled(value.astype(np.float64), np.nan)
+        if value.dtype.kind in "fiu":
+            value = np.ma.filled(value.astype(np.float64), np.nan)
     try:
         arr = np.asarray(value)
     except (ValueError, TypeError) as e:
-        raise InvalidDataError(f"{name}: not a rectangular array of numbers ({e})") from None
+        raise error(f"{name}: not a rectangular array of numbers ({e})") from None
     if arr.dtype.kind not in "fiu":
-        raise InvalidDataError(f"{name}: expected real numbers, got an array of dtype {arr.dtype}")
+        raise error(f"{name}: expected real numbers, got an array of dtype {arr.dtype}")
     if ndim is not None and arr.ndim not in ndim:
         want = " or ".join(f"{d}-D" for d in ndim)
-        raise InvalidDataError(f"{name}: expected a {want} array, got shape {arr.shape}")
-    if arr.size == 0:
-        raise InvalidDataError(f"{name}: empty array of shape {arr.shape}")
+        raise error(f"{name}: expected a {want} array, got shape {arr.shape}")
+    if arr.size == 0 and not allow_empty:
+        raise error(f"{name}: empty array of shape {arr.shape}")
     return np.ascontiguousarray(arr, dtype=np.float64)
 
 

@@ -195,16 +195,8 @@ class SelfAffine:
 
 
 def _real_array(name: str, value: Any) -> NDArray[np.float64]:
-    """Real numbers (any shape, NaN allowed) as float64, or InvalidDataError naming ``name``."""
-    if value is None or isinstance(value, str | bytes):
-        raise InvalidParameterError(f"{name}: expected real numbers, got {value!r}")
-    try:
-        arr = np.asarray(value)
-    except (ValueError, TypeError) as e:
-        raise InvalidParameterError(f"{name}: not an array of numbers ({e})") from None
-    if arr.dtype.kind not in "fiu":
-        raise InvalidParameterError(f"{name}: expected real numbers, got dtype {arr.dtype}")
-    return arr.astype(np.float64, copy=False)
+    """Real numbers (any shape, NaN allowed) as float64, or InvalidParameterError naming it."""
+    return as_float_array(name, value, allow_empty=True, error=InvalidParameterError)
 
 
 def _range(name: str, value: Any) -> tuple[float, float] | None:

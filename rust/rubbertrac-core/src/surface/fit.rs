@@ -454,6 +454,28 @@ pub struct SelfAffineFit {
     pub rms_log_residual: f64,
 }
 
+/// Checks the abscissa of a fit (lags or frequencies): finite, > 0 (≥ 0 with `allow_zero`)
+/// and strictly increasing.
+fn check_abscissa(name: &'static str, x: &[f64], allow_zero: bool) -> Result<()> {
+    let ok = |v: f64| v.is_finite() && (v > 0.0 || (allow_zero && v == 0.0));
+    if let Some((i, v)) = x.iter().enumerate().find(|(_, v)| !ok(**v)) {
+        let bound = if allow_zero { ">= 0" } else { "> 0" };
+        return Err(Error::data(name, format!("values must be finite and {bound}, got {v} at index {i}")));
+    }
+    if let Some(i) = x.windows(2).position(|p| p[1] <= p[0]) {
+        return Err(Error::data(name, format!("must be increasing, got {} then {}", x[i], x[i + 1])));
+    }
+    Ok(())
+}
+
+/// Checks the ordinate of a fit (C_z or S): ≥ 0 or NaN (missing), never infinite.
+fn check_ordinate(name: &'static str, y: &[f64]) -> Result<()> {
+    match y.iter().enumerate().find(|(_, v)| v.is_infinite() || **v < 0.0) {
+        Some((i, v)) => Err(Error::data(name, format!("values must be >= 0 or NaN, got {v} at index {i}"))),
+        None => Ok(()),
+    }
+}
+
 /// The default lag range of [`fit_hdc`]: λ from [`FIT_HDC_FIRST_LAG_SAMPLES`]·dx (the first
 /// lags are dominated by sensor noise and by the low-pass filtering of scanners) to
 /// [`FIT_HDC_MAX_LAG_FRACTION`]·L (C_z at larger lags rests on few independent pairs, MODEL.md).
@@ -589,15 +611,8 @@ fn hdc_points(
     if lag.is_empty() {
         return Err(Error::data("hdc", "no lags"));
     }
-    if let Some((i, v)) = lag.iter().enumerate().find(|(_, v)| !(v.is_finite() && **v > 0.0)) {
-        return Err(Error::data("lag", format!("lags must be finite and > 0, got {v} at index {i}")));
-    }
-    if let Some(i) = lag.windows(2).position(|p| p[1] <= p[0]) {
-        return Err(Error::data("lag", format!("must be increasing, got {} then {}", lag[i], lag[i + 1])));
-    }
-    if let Some((i, v)) = cz.iter().enumerate().find(|(_, v)| v.is_infinite() || **v < 0.0) {
-        return Err(Error::data("cz", format!("C_z must be >= 0 or NaN, got {v} at index {i}")));
-    }
+    check_abscissa("lag", lag, false)?;
+    check_ordinate("cz", cz)?;
     let range = match lag_range {
         Some(r) => check_range("lag_range", r)?,
         None => default_lag_range(lag, count, dx)?,
@@ -1019,15 +1034,8 @@ pub fn fit_psd(f: &[f64], s: &[f64], f_range: Option<(f64, f64)>) -> Result<Self
     if f.len() != s.len() || f.is_empty() {
         return Err(Error::data("psd", format!("f and psd have lengths {} and {}", f.len(), s.len())));
     }
-    if let Some((i, v)) = f.iter().enumerate().find(|(_, v)| !(v.is_finite() && **v >= 0.0)) {
-        return Err(Error::data("f", format!("frequencies must be finite and >= 0, got {v} at index {i}")));
-    }
-    if let Some(i) = f.windows(2).position(|p| p[1] <= p[0]) {
-        return Err(Error::data("f", format!("must be increasing, got {} then {}", f[i], f[i + 1])));
-    }
-    if let Some((i, v)) = s.iter().enumerate().find(|(_, v)| v.is_infinite() || **v < 0.0) {
-        return Err(Error::data("psd", format!("S must be >= 0 or NaN, got {v} at index {i}")));
-    }
+    check_abscissa("f", f, true)?;
+    check_ordinate("psd", s)?;
     let range = match f_range {
         Some(r) => check_range("f_range", r)?,
         None => default_frequency_range(f)?,
