@@ -68,7 +68,7 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
 use crate::error::{Error, Result};
-use crate::tolerances::{FFT_COLUMN_BLOCK, FFT_TILE};
+use crate::tolerances::{FFT_COLUMN_BLOCK, FFT_TILE, PLAN_CACHE_SIZE};
 
 type C64 = Complex<f64>;
 
@@ -638,6 +638,32 @@ fn split(n: usize) -> (usize, usize) {
     }
     let n1 = best.map_or(fallback, |b| b.2);
     (n1, n / n1)
+}
+
+/// A cache of realfft forward plans by length, most recently used first.
+///
+/// Planning a real FFT computes its twiddle tables (for 10⁷ points about 0.15 s and as much
+/// memory as the input); a user who analyses thousands of scans of one length should pay that
+/// once, as NumPy's pocketfft plan cache does. The cache keeps the last [`PLAN_CACHE_SIZE`]
+/// lengths.
+static PLAN_CACHE: std::sync::Mutex<Vec<(usize, RealPlan)>> = std::sync::Mutex::new(Vec::new());
+
+/// A shared realfft forward plan.
+pub type RealPlan = Arc<dyn realfft::RealToComplex<f64>>;
+
+/// The cached forward real-FFT plan of length `len` (planned on first use).
+pub fn real_forward_plan(len: usize) -> RealPlan {
+    let mut cache = PLAN_CACHE.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(i) = cache.iter().position(|(l, _)| *l == len) {
+        let entry = cache.remove(i);
+        let plan = Arc::clone(&entry.1);
+        cache.insert(0, entry);
+        return plan;
+    }
+    let plan = realfft::RealFftPlanner::<f64>::new().plan_fft_forward(len);
+    cache.insert(0, (len, Arc::clone(&plan)));
+    cache.truncate(PLAN_CACHE_SIZE);
+    plan
 }
 
 #[cfg(test)]

@@ -181,3 +181,9 @@ pub const SYNTH_MAX_SAMPLES: usize = 1 << 31;
 /// fall, so the error grows about as fast — measured against the contour, relative ≤ 1e-13 at
 /// a = 8, 2e-10 … 9e-10 at a = 20 (β from 1.01 to 2.99), ∞ beyond a ≈ 710.
 pub const IBETA_SERIES_FORCED_MAX_A: f64 = 20.0;
+
+/// Number of realfft plans (by length) kept by [`crate::fft::real_forward_plan`].
+pub const PLAN_CACHE_SIZE: usize = 8;
+
+/// Elementwise loops of a PSD segment at least this long run in parallel.
+pub const PSD_PAR_LEN: usize = 1 << 16;

@@ -30,7 +30,7 @@
 
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
-use realfft::{RealFftPlanner, RealToComplex};
+use realfft::RealToComplex;
 use std::sync::Arc;
 
 use super::{finite_mean, smooth_length, Profiles};
@@ -200,8 +200,7 @@ struct Workspace {
 
 impl Workspace {
     fn new(l: usize) -> Self {
-        let mut planner = RealFftPlanner::<f64>::new();
-        let forward = planner.plan_fft_forward(l);
+        let forward = crate::fft::real_forward_plan(l);
         let real = forward.make_input_vec();
         let spec_a = forward.make_output_vec();
         // spec_b is allocated on first use: rows without dropouts never need it.

@@ -22,12 +22,13 @@
 
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
-use realfft::{RealFftPlanner, RealToComplex};
+use realfft::RealToComplex;
 use std::sync::Arc;
 
 use super::Profiles;
 use crate::error::{check_positive, Error, Result};
 use crate::parallel;
+use crate::tolerances::PSD_PAR_LEN;
 
 /// Taper applied to each segment before its DFT (SciPy's periodic definitions).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -133,18 +134,22 @@ impl BridgedRow {
                 bridged += len;
             }
         }
-        let mut nan_prefix = Vec::with_capacity(n + 1);
-        let mut c = 0u32;
-        nan_prefix.push(0);
-        for v in &z {
-            c += u32::from(v.is_nan());
-            nan_prefix.push(c);
+        // The prefix count is needed only when unbridged NaN remain (else every segment is clean).
+        let mut nan_prefix = Vec::new();
+        if z.iter().any(|v| v.is_nan()) {
+            nan_prefix.reserve(n + 1);
+            let mut c = 0u32;
+            nan_prefix.push(0);
+            for v in &z {
+                c += u32::from(v.is_nan());
+                nan_prefix.push(c);
+            }
         }
         BridgedRow { z, nan_prefix, bridged }
     }
 
     fn clean(&self, start: usize, len: usize) -> bool {
-        self.nan_prefix[start + len] == self.nan_prefix[start]
+        self.nan_prefix.is_empty() || self.nan_prefix[start + len] == self.nan_prefix[start]
     }
 }
 
@@ -156,28 +161,52 @@ struct SegmentWorkspace {
     segments: usize,
 }
 
-/// Removes the trend of `seg` in place.
-fn detrend(seg: &mut [f64], kind: Detrend) {
+/// Sums (Σ v, Σ t v, Σ t²) over `seg` with the centred index t = i − c, in parallel when long.
+fn trend_sums(seg: &[f64], c: f64) -> (f64, f64, f64) {
+    let part = |(k, chunk): (usize, &[f64])| {
+        let off = k * PSD_PAR_LEN;
+        chunk.iter().enumerate().fold((0.0, 0.0, 0.0), |(sy, sty, stt), (i, &v)| {
+            let t = (off + i) as f64 - c;
+            (sy + v, sty + t * v, stt + t * t)
+        })
+    };
+    let add = |a: (f64, f64, f64), b: (f64, f64, f64)| (a.0 + b.0, a.1 + b.1, a.2 + b.2);
+    if seg.len() >= PSD_PAR_LEN {
+        seg.par_chunks(PSD_PAR_LEN).enumerate().map(part).reduce(|| (0.0, 0.0, 0.0), add)
+    } else {
+        part((0, seg))
+    }
+}
+
+/// `seg[i] = f(i, seg[i])`, in parallel when long.
+fn map_in_place(seg: &mut [f64], f: impl Fn(usize, f64) -> f64 + Sync) {
+    if seg.len() >= PSD_PAR_LEN {
+        seg.par_chunks_mut(PSD_PAR_LEN).enumerate().for_each(|(k, chunk)| {
+            let off = k * PSD_PAR_LEN;
+            chunk.iter_mut().enumerate().for_each(|(i, v)| *v = f(off + i, *v));
+        });
+    } else {
+        seg.iter_mut().enumerate().for_each(|(i, v)| *v = f(i, *v));
+    }
+}
+
+/// Removes the trend of `seg` and applies the window (None: boxcar) in one pass.
+fn detrend_and_window(seg: &mut [f64], kind: Detrend, window: Option<&[f64]>) {
     let n = seg.len() as f64;
-    match kind {
-        Detrend::None => {}
-        Detrend::Mean => {
-            let m = seg.iter().sum::<f64>() / n;
-            seg.iter_mut().for_each(|v| *v -= m);
+    // Least squares on the centred index t_i = i − (n − 1)/2, for which Σ t = 0.
+    let c = (n - 1.0) / 2.0;
+    let (a, b) = match kind {
+        Detrend::None => (0.0, 0.0),
+        Detrend::Mean | Detrend::Linear => {
+            let (sy, sty, stt) = trend_sums(seg, c);
+            let b = if kind == Detrend::Linear && stt > 0.0 { sty / stt } else { 0.0 };
+            (sy / n, b)
         }
-        Detrend::Linear => {
-            // Least squares on the centred index t_i = i − (n − 1)/2, for which Σ t = 0.
-            let c = (n - 1.0) / 2.0;
-            let (mut sy, mut sty, mut stt) = (0.0, 0.0, 0.0);
-            for (i, &v) in seg.iter().enumerate() {
-                let t = i as f64 - c;
-                sy += v;
-                sty += t * v;
-                stt += t * t;
-            }
-            let (a, b) = (sy / n, if stt > 0.0 { sty / stt } else { 0.0 });
-            seg.iter_mut().enumerate().for_each(|(i, v)| *v -= a + b * (i as f64 - c));
-        }
+    };
+    match window {
+        None if kind == Detrend::None => {}
+        None => map_in_place(seg, |i, v| v - (a + b * (i as f64 - c))),
+        Some(w) => map_in_place(seg, |i, v| (v - (a + b * (i as f64 - c))) * w[i]),
     }
 }
 
@@ -206,11 +235,12 @@ fn averaged(
         return Err(Error::parameter("max_bridged_fraction", policy.max_bridged_fraction, "in [0, 1]"));
     }
     let step = nperseg - noverlap;
-    let w = window.coefficients(nperseg);
-    let w2: f64 = w.iter().map(|v| v * v).sum();
+    // The boxcar needs no coefficients (a 10⁷-point periodogram would hold 80 MB of ones).
+    let w = (window != Window::Boxcar).then(|| window.coefficients(nperseg));
+    let w2: f64 = w.as_ref().map_or(nperseg as f64, |w| w.iter().map(|v| v * v).sum());
     let nfreq = nperseg / 2 + 1;
     parallel::install(|| {
-        let rows: Vec<BridgedRow> = z
+        let mut rows: Vec<BridgedRow> = z
             .iter_rows()
             .collect::<Vec<_>>()
             .par_iter()
@@ -260,7 +290,7 @@ fn averaged(
                 ),
             ));
         }
-        let planner_fft = RealFftPlanner::<f64>::new().plan_fft_forward(nperseg);
+        let planner_fft = crate::fft::real_forward_plan(nperseg);
         let new_ws = || SegmentWorkspace {
             fft: Arc::clone(&planner_fft),
             buf: vec![0.0; nperseg],
@@ -270,8 +300,7 @@ fn averaged(
         };
         let process = |mut ws: SegmentWorkspace, &(r, s): &(usize, usize)| {
             ws.buf.copy_from_slice(&rows[r].z[s..s + nperseg]);
-            detrend(&mut ws.buf, trend);
-            ws.buf.iter_mut().zip(&w).for_each(|(v, &wi)| *v *= wi);
+            detrend_and_window(&mut ws.buf, trend, w.as_deref());
             let res = ws.fft.process(&mut ws.buf, &mut ws.spec);
             debug_assert!(res.is_ok(), "{res:?}"); // lengths come from the plan itself
             ws.acc.iter_mut().zip(&ws.spec).for_each(|(a, x)| *a += x.norm_sqr());
@@ -284,7 +313,24 @@ fn averaged(
             a
         };
         let ws = if clean.len() == 1 {
-            process(new_ws(), &clean[0])
+            // One (long) segment, e.g. the periodogram of a profile: transform the bridged row in
+            // place of a copy, with the elementwise passes in parallel.
+            let (r, s) = clean[0];
+            let mut buf = std::mem::take(&mut rows[r].z);
+            if s != 0 || buf.len() != nperseg {
+                buf = buf[s..s + nperseg].to_vec();
+            }
+            drop(rows);
+            detrend_and_window(&mut buf, trend, w.as_deref());
+            let mut spec = planner_fft.make_output_vec();
+            let res = planner_fft.process(&mut buf, &mut spec);
+            debug_assert!(res.is_ok(), "{res:?}"); // lengths come from the plan itself
+            drop(buf);
+            let mut acc = vec![0.0; nfreq];
+            acc.par_chunks_mut(PSD_PAR_LEN).zip(spec.par_chunks(PSD_PAR_LEN)).for_each(|(a, x)| {
+                a.iter_mut().zip(x).for_each(|(a, x)| *a = x.norm_sqr());
+            });
+            SegmentWorkspace { fft: planner_fft, buf: Vec::new(), spec: Vec::new(), acc, segments: 1 }
         } else {
             clean.par_iter().fold(new_ws, process).reduce(new_ws, merge)
         };
