@@ -20,25 +20,24 @@ def cz_bruteforce(z: NDArray[np.float64], k: int) -> tuple[float, int]:
 def cz_numpy_fft(z: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """All-lag C_z (lags 1 … n−1) of a profile or scan with NaN dropouts, by NumPy FFTs.
 
-    The textbook expansion of Eq. 7: with mask m, z⁰ = m (z − mean) and q = (z⁰)², the pair sum
-    is corr(m, q) + corr(q, m) − 2 corr(z⁰, z⁰) and the count corr(m, m); every correlation is
-    one forward and one inverse FFT of length 2n (no shortcuts). Returns (cz, count).
+    The expansion of Eq. 7: with mask m, z⁰ = m (z − mean) and q = (z⁰)², the pair sum is
+    corr(m, q) + corr(q, m) − 2 corr(z⁰, z⁰) and the count corr(m, m). As in the Rust kernel the
+    two mask terms are summed in the spectrum (2 Re(M̄ Q)), so three forward and two inverse
+    FFTs of length 2n do the work: a fair, lean NumPy implementation of the same algorithm.
+    Returns (cz, count).
     """
     z2 = np.atleast_2d(z)
     n = z2.shape[1]
     m = np.isfinite(z2).astype(float)
     mean = np.nanmean(z2, axis=1, keepdims=True)
     z0 = np.where(m > 0, z2 - mean, 0.0)
-    q = z0**2
     L = 2 * n
     fm = np.fft.rfft(m, L, axis=1)
     fz = np.fft.rfft(z0, L, axis=1)
-    fq = np.fft.rfft(q, L, axis=1)
-    corr_mq = np.fft.irfft(np.conj(fm) * fq, L, axis=1)[:, 1:n]  # Σ m_i q_{i+k}
-    corr_qm = np.fft.irfft(np.conj(fq) * fm, L, axis=1)[:, 1:n]  # Σ q_i m_{i+k}
-    corr_zz = np.fft.irfft(np.conj(fz) * fz, L, axis=1)[:, 1:n]
-    count = np.rint(np.fft.irfft(np.conj(fm) * fm, L, axis=1)[:, 1:n]).sum(axis=0)
-    sums = (corr_mq + corr_qm - 2 * corr_zz).sum(axis=0)
+    fq = np.fft.rfft(z0**2, L, axis=1)
+    sums = np.fft.irfft(2 * (np.conj(fm) * fq).real - 2 * np.abs(fz) ** 2, L, axis=1)
+    count = np.rint(np.fft.irfft(np.abs(fm) ** 2, L, axis=1)[:, 1:n]).sum(axis=0)
+    sums = sums[:, 1:n].sum(axis=0)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(count > 0, np.maximum(sums, 0) / count, np.nan), count
 

@@ -802,8 +802,8 @@ case(
     "Track.from_scan",
     "summit_window-one-sample",
     lambda: fs(rough(), 1e-4, summit_window=1e-5),
-    I,
-    "summit window",
+    P,
+    "summit_window",
 )
 case("Track.from_scan", "bins-zero", lambda: fs(rough(), 1e-4, bins=0), P, "bins")
 case(

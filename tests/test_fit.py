@@ -378,7 +378,9 @@ def test_eq9_fit_standard_errors_are_lower_bounds():
         rel = np.column_stack([r[:, 0], r[:, 1] / case[1], r[:, 2] / case[2]])
         err = np.column_stack([r[:, 3], r[:, 4] / case[1], r[:, 5] / case[2]])
         ratio = rel.std(0, ddof=1) / err.mean(0)
-        assert np.all(ratio > 0.5) and np.all(ratio < 12), (case, ratio)
+        # lower bounds: the scatter exceeds the error (measured ≥ 1.7); the seeds are fixed, so
+        # the bounds only leave room for the ~27 % sampling error of an 8-seed std
+        assert np.all(ratio > 1.2) and np.all(ratio < 8), (case, ratio)
 
 
 def test_eq9_result_hdc_has_the_eq9_shape():
@@ -530,7 +532,7 @@ def test_eq8_fit_of_eq9_tracks_overestimates_d_and_underestimates_xi_par(case):
           f"{e[0] - d:+.4f}), ξ⊥ ×{1 + off[:, 1].mean():.3f} (expected ×{e[1] / xp:.3f}), "
           f"ξ∥ ×{1 + off[:, 2].mean():.3f} (expected ×{e[2] / xl:.3f})")  # fmt: skip
     # Direction on every seed: D too large, ξ∥ too small (MODEL.md: "about 4×").
-    assert np.all(off[:, 0] > 0.03)
+    assert np.all(off[:, 0] > 0.05)  # measured minimum +0.071 (D = 2.5)
     assert np.all(r["hdc"][:, 2] < xl / 2.5)
     # ξ⊥ too large: the C_z plateau is 2·variance = ξ⊥² (1 + 2(3 − D)) on a long track.
     plateau = xp * math.sqrt(1 + 2 * (3 - d))
@@ -566,7 +568,7 @@ def test_standard_errors_are_of_the_order_of_the_scatter_of_d():
     for case in CASES:
         r = track_fits(case, "eq8")["hdc"]
         ratio = r[:, 0].std(ddof=1) / r[:, 3].mean()
-        assert 0.1 < ratio < 4.0, (case, ratio)
+        assert 0.2 < ratio < 2.0, (case, ratio)
 
 
 # --- the SelfAffine result ------------------------------------------------------------------

@@ -245,3 +245,15 @@ def test_track_from_scan_passes_the_fit_model_through() -> None:
     want = rt.fit_self_affine(hdc, model="eq9")
     assert t9.descriptors.model == "eq9" and t8.descriptors.model == "eq8"
     assert (t9.D, t9.xi_perp, t9.xi_par) == pytest.approx((want.D, want.xi_perp, want.xi_par))
+
+
+def test_sigma_of_eq9_descriptors_follows_the_eq9_plateau() -> None:
+    # The C_z implied by Eq. 9 levels at ξ⊥²(1 + 2(3 − D)), so σ = ξ⊥ √(½ + 3 − D), not ξ⊥/√2.
+    d, xp, xl = 2.35, 1.18e-3, 4.2e-3
+    assert rt.Track(d, xp, xl).sigma == pytest.approx(xp / math.sqrt(2))
+    assert rt.Track(d, xp, xl, model="eq9").sigma == pytest.approx(xp * math.sqrt(3.5 - d))
+    # measured on eq9 tracks: the descriptor σ agrees with the rms height (sampling and the
+    # finite track length leave a few per cent)
+    z = rt.synthesize_profile(2.3, 1e-3, 4e-3, 2**15, 4e-5, rows=2, seed=3, model="eq9")
+    t = rt.Track.from_scan(z, 4e-5, despike=False, model="eq9")
+    assert t.sigma_descriptors == pytest.approx(t.sigma, rel=0.05)

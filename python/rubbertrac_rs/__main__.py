@@ -25,21 +25,26 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     if args.dx is not None:
         kwargs["dx"] = args.dx
     scan = rt.load_scan(path, **kwargs)
-    z, dx = scan.z, scan.dx
+    dx = scan.dx
     print(f"scan      {path.name}: {scan!r}")
-    cleaned = rt.despike(z)
+    # The descriptors, φ and the summits come from Track.from_scan, so that the CLI prints what
+    # the friction model will use; the same cleaned heights feed the plot and the PSD check.
+    track = rt.Track.from_scan(scan, detrend=args.detrend)
+    cleaned = track.despiked
+    assert cleaned is not None and track.height_statistics is not None
+    assert track.summit_statistics is not None
     z = rt.detrend(cleaned.z, kind=args.detrend)
     print(
         f"despike   removed {cleaned.removed} points "
         f"({100 * cleaned.fraction:.2f} % of the measured points); detrend: {args.detrend}"
     )
 
-    hdc = rt.height_difference_correlation(z, dx, lags="log", n_lags=120)
-    fit = rt.fit_self_affine(hdc)
+    hdc = rt.height_difference_correlation(z, dx, lags="log", n_lags=128)
+    fit = track.descriptors
     nperseg = min(args.nperseg, z.shape[-1])
     psd, fit_psd, psd_error = _psd_cross_check(z, dx, nperseg, args.max_gap)
-    stats = rt.height_distribution(z)
-    summ = rt.summits(z, dx, fit.xi_par)
+    stats = track.height_statistics
+    summ = track.summit_statistics
 
     lo, hi = fit.lag_range
     print(f"C_z fit   (Eq. 8, lags {lo * 1e3:.3g}–{hi * 1e3:.3g} mm, {fit.n_points} points)")

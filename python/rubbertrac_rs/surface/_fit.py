@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
 from rubbertrac_rs._validation import as_float_array, finite, positive
 
 __all__ = ["SelfAffine", "fit_self_affine", "fit_self_affine_psd"]
@@ -126,7 +126,11 @@ class SelfAffine:
 
     @property
     def sigma(self) -> float:
-        """rms height σ = ξ⊥/√2 (m), from the plateau ξ⊥² = 2σ² of Eq. 8."""
+        """rms height σ (m) from the C_z plateau 2σ² of the model: ξ⊥/√2 for Eq. 8
+        (plateau ξ⊥²); ξ⊥ √(½ + 3 − D) for the C_z implied by Eq. 9, whose plateau
+        ξ⊥² (1 + 2(3 − D)) includes the variance of the spectrum's flat part below 1/ξ∥."""
+        if self.model == "eq9":
+            return self.xi_perp * math.sqrt(0.5 + 3.0 - self.D)
         return self.xi_perp / math.sqrt(2.0)
 
     @property
@@ -470,4 +474,12 @@ def fit_self_affine_psd(psd: Any, *, f_range: tuple[float, float] | None = None)
         ) from None
     f = as_float_array("psd.f", f_v, ndim=(1,))
     s = as_float_array("psd.psd", s_v, ndim=(1,))
-    return _result(_core.fit_psd(f, s, _range("f_range", f_range)), "psd")
+    try:
+        return _result(_core.fit_psd(f, s, _range("f_range", f_range)), "psd")
+    except InsufficientDataError as e:
+        if "plateau" in str(e) and getattr(psd, "method", None) == "welch":
+            raise InsufficientDataError(
+                f"{e}; for a Welch spectrum the lowest frequency is 1/(nperseg·dx): a longer "
+                f"segment than nperseg = {getattr(psd, 'nperseg', '?')} resolves the plateau"
+            ) from None
+        raise

@@ -112,7 +112,8 @@ def power_spectrum(
     **Dropouts.** An FFT needs every sample. Runs of at most ``max_gap`` NaN samples with finite
     heights on both sides are bridged by linear interpolation, for the spectrum only (the
     input is not modified); this removes power only at wavelengths shorter than about twice
-    the gap. A periodogram refuses a profile that still holds NaN (a longer gap, or a gap at
+    the gap. A periodogram refuses a profile — for a scan, the whole scan if any row — that
+    still holds NaN (a longer gap, or a gap at
     either end); Welch skips the segments that hold one and reports how many. Either refuses
     when more than ``max_bridged_fraction`` of the samples would be interpolated.
 

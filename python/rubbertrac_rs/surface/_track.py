@@ -53,12 +53,19 @@ class Track:
         Horizontal cut-off length ξ∥ in metres, > 0.
     heights : array_like, optional
         Samples of the height distribution φ, in any unit (NaN ignored): they are centred and
-        divided by their rms, so only their *shape* is kept; the scale is σ = ξ⊥/√2. Default
-        None: a Gaussian φ.
+        divided by their rms, so only their *shape* is kept; the scale is σ = ξ⊥/√2 (Eq. 8;
+        see ``model``). Default None: a Gaussian φ.
     summit_scale : float
-        s of the summit distribution φ_s(z) = φ((z − z_0)/s)/s, finite and > 0.
+        s of the summit distribution φ_s(z) = φ((z − z_0)/s)/s, finite and > 0. Without a
+        profile MODEL.md §1 makes s and z_0 inputs: the defaults s = 1, z_0 = 0 put the
+        summits on the height distribution itself (measured tracks give s ≈ 0.7–0.9 and
+        z_0 ≈ 0.5 σ); pass measured values where you have them.
     summit_shift : float
         z_0 in metres above the mean plane, finite.
+    model : {"eq8", "eq9"}
+        The C_z model the descriptors belong to (see :func:`~rubbertrac_rs.fit_self_affine`):
+        it sets σ from the plateau, ξ⊥/√2 for Eq. 8 and ξ⊥ √(½ + 3 − D) for the C_z implied by
+        Eq. 9.
 
     Attributes
     ----------
@@ -136,8 +143,12 @@ class Track:
         heights: ArrayLike | None = None,
         summit_scale: float = DEFAULT_SUMMIT_SCALE,
         summit_shift: float = DEFAULT_SUMMIT_SHIFT,
+        model: Literal["eq8", "eq9"] = "eq8",
     ) -> None:
         d, xp, xl = _check_descriptors(D, xi_perp, xi_par)
+        from rubbertrac_rs.surface._fit import SelfAffine
+
+        given = SelfAffine.from_descriptors(d, xp, xl, model=model)
         if heights is None:
             samples, skew, kurt = None, 0.0, 3.0
         else:
@@ -146,13 +157,13 @@ class Track:
             D=d,
             xi_perp=xp,
             xi_par=xl,
-            sigma=xp / math.sqrt(2.0),
+            sigma=given.sigma,
             heights=samples,
             skewness=skew,
             kurtosis=kurt,
             summit_scale=positive("summit_scale", summit_scale),
             summit_shift=finite("summit_shift", summit_shift),
-            descriptors=None,
+            descriptors=given,
             dx=None,
             height_statistics=None,
             summit_statistics=None,
@@ -162,8 +173,9 @@ class Track:
     def _set(self, *, descriptors: SelfAffine | None, **fields: Any) -> None:
         for name, value in fields.items():
             object.__setattr__(self, name, value)
-        object.__setattr__(self, "sigma_descriptors", self.xi_perp / math.sqrt(2.0))
         object.__setattr__(self, "_descriptors", descriptors)
+        sigma_model = self.xi_perp / math.sqrt(2.0) if descriptors is None else descriptors.sigma
+        object.__setattr__(self, "sigma_descriptors", sigma_model)
         object.__setattr__(self, _FROZEN, True)
 
     def __setattr__(self, name: str, value: Any) -> None:
@@ -305,6 +317,11 @@ class Track:
                 f"({n} points, {length:.6g} m); measure a longer profile or pass summit_window"
             )
         if round(window / step) < 2:
+            if summit_window is not None:
+                raise InvalidParameterError(
+                    f"summit_window must span at least 2 samples (dx = {step:.6g} m), "
+                    f"got {window:.6g} m"
+                )
             raise InsufficientDataError(
                 f"z: the summit window ξ∥ = {window:.6g} m is shorter than 2 samples "
                 f"(dx = {step:.6g} m); pass summit_window"
