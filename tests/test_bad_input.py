@@ -868,6 +868,136 @@ for _meth, _arg in [("hdc", "lag"), ("psd", "f")]:
             rf"\b{_arg}\b",
         )
 
+# WLF, Arrhenius, ShiftTable ----------------------------------------------------------------
+for _id, _args, _name in [
+    ("c1-zero", (0.0, 51.6, 20.0), "c1"),
+    ("c1-nan", (NAN, 51.6, 20.0), "c1"),
+    ("c2-negative", (17.44, -51.6, 20.0), "c2"),
+    ("c2-inf", (17.44, INF, 20.0), "c2"),
+    ("t_ref-nan", (17.44, 51.6, NAN), "t_ref"),
+    ("t_ref-below-absolute-zero", (17.44, 51.6, -300.0), "t_ref"),
+    ("c1-str", ("17", 51.6, 20.0), "c1"),
+]:
+    case("WLF", _id, functools.partial(rt.WLF, *_args), P, _name)
+_WLF = rt.WLF(17.44, 51.5, -50.0)
+case("WLF", "log_at-at-singularity", lambda: _WLF.log_at(-101.5), D, "singularity")
+case("WLF", "log_at-below-singularity", lambda: _WLF.log_at([0.0, -150.0]), D, "singularity")
+case("WLF", "log_at-nan", lambda: _WLF.log_at(NAN), D, r"\bT\b")
+case("WLF", "log_at-str", lambda: _WLF.log_at("hot"), D, r"\bT\b")
+case("WLF", "with_reference-at-singularity", lambda: _WLF.with_reference(-101.5), D, "t_ref")
+for _id, _args, _name in [
+    ("activation_energy-zero", (0.0, 20.0), "activation_energy"),
+    ("activation_energy-nan", (NAN, 20.0), "activation_energy"),
+    ("t_ref-inf", (8e4, INF), "t_ref"),
+    ("t_ref-absolute-zero", (8e4, -273.15), "t_ref"),
+]:
+    case("Arrhenius", _id, functools.partial(rt.Arrhenius, *_args), P, _name)
+case("Arrhenius", "log_at-below-absolute-zero", lambda: rt.Arrhenius(8e4, 20).log_at(-300), D)
+for _id, _t, _l, _kind, _name in [
+    ("one-row", [20.0], [0.0], I, "temperature"),
+    ("empty", [], [], D, "temperature"),
+    ("duplicate", [0.0, 0.0, 10.0], [1.0, 0.5, 0.0], D, "temperature"),
+    ("non-monotone", [0.0, 20.0, 10.0], [1.0, 0.5, 0.0], D, "temperature"),
+    ("nan-temperature", [0.0, NAN], [1.0, 0.0], D, "temperature"),
+    ("inf-log_at", [0.0, 10.0], [INF, 0.0], D, "log_at"),
+    ("lengths", [0.0, 10.0, 20.0], [1.0, 0.0], D, "log_at"),
+    ("2d", [[0.0, 10.0]], [[1.0, 0.0]], D, "temperature"),
+]:
+    case("ShiftTable", _id, functools.partial(rt.ShiftTable, _t, _l), _kind, _name)
+_TABLE = rt.ShiftTable([0.0, 20.0, 40.0], [1.0, 0.0, -1.0])
+case("ShiftTable", "log_at-outside", lambda: _TABLE.log_at([10.0, 50.0]), D, "outside")
+case("ShiftTable", "with_reference-outside", lambda: _TABLE.with_reference(60.0), D, "t_ref")
+
+# MasterCurve.from_table, MasterCurve.from_prony, MasterCurve evaluation ----------------------
+_MW, _MG1, _MG2 = np.logspace(0, 3, 4), np.array([1e6, 2e6, 4e6, 8e6]), np.full(4, 1e5)
+mt, mp = rt.MasterCurve.from_table, rt.MasterCurve.from_prony
+for _id, _f, _g1, _g2, _kind, _name in [
+    ("frequency-non-monotone", [1.0, 10.0, 5.0, 100.0], _MG1, _MG2, D, "frequency"),
+    ("frequency-duplicate", [1.0, 10.0, 10.0, 100.0], _MG1, _MG2, D, "duplicate"),
+    ("frequency-negative", -_MW, _MG1, _MG2, D, "frequency"),
+    ("frequency-nan", [1.0, NAN, 5.0, 100.0], _MG1, _MG2, D, "frequency"),
+    ("frequency-empty", EMPTY, EMPTY, EMPTY, D, "frequency"),
+    ("frequency-one", [1.0], [1e6], [1e5], I, "frequency"),
+    ("storage-negative", _MW, -_MG1, _MG2, D, "storage"),
+    ("storage-zero", _MW, 0 * _MG1, _MG2, D, "storage"),
+    ("loss-nan", _MW, _MG1, [1e5, NAN, 1e5, 1e5], D, "loss"),
+    ("loss-inf", _MW, _MG1, [1e5, INF, 1e5, 1e5], D, "loss"),
+    ("loss-length", _MW, _MG1, _MG2[:3], D, "loss"),
+    ("storage-complex", _MW, _MG1 + 1j, _MG2, D, "storage"),
+    ("frequency-2d", _MW[None], _MG1, _MG2, D, "frequency"),
+]:
+    case(
+        "MasterCurve.from_table",
+        _id,
+        functools.partial(mt, _f, _g1, _g2, t_ref=20.0),
+        _kind,
+        _name,
+    )
+for _id, _kw, _kind, _name in [
+    ("unit-unknown", {"unit": "kHz"}, P, "unit"),
+    ("unit-none", {"unit": None}, P, "unit"),
+    ("modulus-unknown", {"modulus": "bulk"}, P, "modulus"),
+    ("extrapolate-str", {"extrapolate": "yes"}, P, "extrapolate"),
+    ("t_ref-nan", {"t_ref": NAN}, P, "t_ref"),
+    ("t_ref-str", {"t_ref": "20"}, P, "t_ref"),
+    ("shift-str", {"shift": "WLF"}, P, "shift"),
+    ("shift-other-t_ref", {"shift": rt.WLF(8.86, 101.6, 0.0)}, D, "shift"),
+    ("shift-table-not-at-t_ref", {"shift": ([0.0, 40.0], [1.0, -0.5])}, D, "shift"),
+    ("shift-table-not-covering-t_ref", {"shift": ([30.0, 40.0], [0.0, -0.5])}, D, "shift"),
+]:
+    case(
+        "MasterCurve.from_table",
+        _id,
+        functools.partial(mt, _MW, _MG1, _MG2, **({"t_ref": 20.0} | _kw)),
+        _kind,
+        _name,
+    )
+case("MasterCurve.from_table", "t_ref-missing", lambda: mt(_MW, _MG1, _MG2), TypeError, "t_ref")
+for _id, _g0, _g, _tau, _kind, _name in [
+    ("g_inf-negative", -1.0, [1e6], [1.0], P, "g_inf"),
+    ("g_inf-nan", NAN, [1e6], [1.0], P, "g_inf"),
+    ("g_i-negative", 0.0, [-1e6], [1.0], D, "g_i"),
+    ("g_i-nan", 0.0, [NAN], [1.0], D, "g_i"),
+    ("g_i-all-zero", 0.0, [0.0], [1.0], D, "g_i"),
+    ("tau_i-zero", 0.0, [1e6], [0.0], D, "tau_i"),
+    ("tau_i-inf", 0.0, [1e6], [INF], D, "tau_i"),
+    ("tau_i-length", 0.0, [1e6, 1e6], [1.0], D, "tau_i"),
+    ("g_i-2d", 0.0, [[1e6]], [1.0], D, "g_i"),
+]:
+    case(
+        "MasterCurve.from_prony", _id, functools.partial(mp, _g0, _g, _tau, t_ref=0.0), _kind, _name
+    )
+case("MasterCurve.from_prony", "shift-int", lambda: mp(1e6, [1e6], [1.0], t_ref=0, shift=3), P)
+_MC = mp(1e6, [1e8, 1e7], [1e-6, 1e-3], t_ref=20.0, shift=rt.WLF(17.44, 51.5, 20.0))
+_MT = mt(_MW, _MG1, _MG2, t_ref=20.0, unit="rad/s")
+for _meth in ("storage", "loss", "modulus", "tan_delta", "loss_compliance", "evaluate"):
+    for _id, _w, _t, _name in [
+        ("omega-negative", -1.0, 20.0, "omega"),
+        ("omega-zero", [1.0, 0.0], 20.0, "omega"),
+        ("omega-nan", NAN, 20.0, "omega"),
+        ("omega-str", "fast", 20.0, "omega"),
+        ("T-inf", 1.0, INF, r"\bT\b"),
+        ("T-at-singularity", 1.0, 20.0 - 51.5, "singularity"),
+        ("shapes", np.ones(3), np.ones(2), "broadcast"),
+    ]:
+        case(
+            "MasterCurve",
+            f"{_meth}-{_id}",
+            functools.partial(getattr(_MC, _meth), _w, _t),
+            D,
+            _name,
+        )
+    case(
+        "MasterCurve",
+        f"{_meth}-outside-table",
+        functools.partial(getattr(_MT, _meth), 1e4, 20.0),
+        D,
+    )
+    case(
+        "MasterCurve", f"{_meth}-T-without-shift", functools.partial(getattr(_MT, _meth), 1, 30), D
+    )
+case("MasterCurve", "direct-construction", lambda: rt.MasterCurve(), TypeError, "from_table")
+
 # set_num_threads, example_path ---------------------------------------------------------------
 case("set_num_threads", "above-4096", lambda: rt.set_num_threads(4097), P, "num_threads")
 case("set_num_threads", "million", lambda: rt.set_num_threads(10**6), P, "num_threads")
@@ -921,6 +1051,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "HeightStatistics",
         "PowerSpectrum",
         "Summits",
+        "MasterCurveValues",
         "EXAMPLES",
         "get_num_threads",
     }
@@ -932,6 +1063,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
             isinstance(getattr(rt, name), type) and issubclass(getattr(rt, name), BaseException)
         )
     } | {"Track.from_scan", "SelfAffine.from_descriptors", "SelfAffine.hdc", "SelfAffine.psd"}
+    public |= {"MasterCurve.from_table", "MasterCurve.from_prony"}
     short = {"hdc": "height_difference_correlation"}
     covered = {short.get(c, c) for c in COVERED}
     assert public <= covered, f"no bad-input cases for {sorted(public - covered)}"

@@ -25,6 +25,13 @@ from rubbertrac_rs.io import (
     load_scan,
     save_scan,
 )
+from rubbertrac_rs.material import (
+    WLF,
+    Arrhenius,
+    MasterCurve,
+    MasterCurveValues,
+    ShiftTable,
+)
 from rubbertrac_rs.surface import (
     Despiked,
     HeightDifferenceCorrelation,
@@ -45,6 +52,7 @@ from rubbertrac_rs.surface import (
 )
 
 __all__ = [
+    "Arrhenius",
     "ConvergenceError",
     "Despiked",
     "EXAMPLES",
@@ -53,13 +61,17 @@ __all__ = [
     "InsufficientDataError",
     "InvalidDataError",
     "InvalidParameterError",
+    "MasterCurve",
+    "MasterCurveValues",
     "PowerSpectrum",
     "RubbertracError",
     "Scan",
     "ScanFormatError",
     "SelfAffine",
+    "ShiftTable",
     "Summits",
     "Track",
+    "WLF",
     "despike",
     "detrend",
     "example_path",

@@ -101,3 +101,46 @@ def detrend(z: NDArray[np.float64], kind: str, degree: int) -> NDArray[np.float6
 def despike(
     z: NDArray[np.float64], window: int, threshold: float, floor: float, max_passes: int
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_], int, int]: ...
+
+# material: shift functions and master curves (rubbertrac_core::material); T in °C, ω in rad/s
+class ShiftFunction:
+    @staticmethod
+    def wlf(c1: float, c2: float, t_ref: float) -> ShiftFunction: ...
+    @staticmethod
+    def arrhenius(activation_energy: float, t_ref: float) -> ShiftFunction: ...
+    @staticmethod
+    def table(temperature: NDArray[np.float64], log_at: NDArray[np.float64]) -> ShiftFunction: ...
+    def log_at(self, temperature: NDArray[np.float64]) -> NDArray[np.float64]: ...
+    def with_reference(self, t_ref: float) -> ShiftFunction: ...
+    # ("wlf", [c1, c2, t_ref]) | ("arrhenius", [E_a, t_ref]) | ("table", [T..., log_at...])
+    def parameters(self) -> tuple[str, list[float]]: ...
+
+class MasterCurveKernel:
+    @staticmethod
+    def prony(
+        g_inf: float,
+        g_i: NDArray[np.float64],
+        tau_i: NDArray[np.float64],
+        t_ref: float,
+        shift: ShiftFunction | None = None,
+    ) -> MasterCurveKernel: ...
+    @staticmethod
+    def table(
+        omega: NDArray[np.float64],
+        storage: NDArray[np.float64],
+        loss: NDArray[np.float64],
+        extrapolate: bool,
+        t_ref: float,
+        shift: ShiftFunction | None = None,
+    ) -> MasterCurveKernel: ...
+    # (one array per quantity of "storage" | "loss" | "modulus" | "tan_delta" |
+    # "loss_compliance", extrapolated flags if flags else None); omega and temperature of the
+    # common length or length 1
+    def evaluate(
+        self,
+        omega: NDArray[np.float64],
+        temperature: NDArray[np.float64],
+        quantities: list[str],
+        flags: bool,
+    ) -> tuple[list[NDArray[np.float64]], NDArray[np.bool_] | None]: ...
+    def omega_range(self) -> tuple[float, float] | None: ...

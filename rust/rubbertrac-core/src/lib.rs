@@ -16,6 +16,7 @@
 
 pub mod error;
 pub mod fft;
+pub mod material;
 pub mod parallel;
 pub mod surface;
 pub mod tolerances;

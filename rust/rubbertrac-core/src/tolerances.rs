@@ -187,3 +187,18 @@ pub const PLAN_CACHE_SIZE: usize = 8;
 
 /// Elementwise loops of a PSD segment at least this long run in parallel.
 pub const PSD_PAR_LEN: usize = 1 << 16;
+
+/// Points per parallel work item of the master-curve kernels ([`crate::material`]): a chunk of
+/// 4096 points costs 10–100 µs (a Prony series of 10–30 terms), far above rayon's per-task cost.
+pub const MATERIAL_PAR_CHUNK: usize = 4096;
+
+/// A shift table attached to a master curve must give |log10 a_T(T_ref)| at most this (decades):
+/// a_T(T_ref) = 1 by definition, and tables carry log10 a_T to a few decimals at most.
+pub const SHIFT_REF_TOL: f64 = 1e-9;
+
+/// Two frequencies of a master-curve table closer than this (relative) are the same frequency:
+/// no instrument resolves them, and the moduli at both are typically two overlapping isotherm
+/// segments of a merged master curve (the shared pyvisco `freq_user_master.csv` has f = 10^3.2 Hz
+/// twice, 4e-15 apart, with E′ 5 % apart). Such a pair is refused as a duplicate rather than
+/// interpolated as a step.
+pub const FREQUENCY_DUPLICATE_RTOL: f64 = 1e-9;

@@ -1,0 +1,311 @@
+"""Viscoelastic master curves G′(ω, T), G″(ω, T) of a rubber compound (MODEL.md §7).
+
+A master curve is known at a reference temperature T_ref (°C) over the angular frequency ω
+(rad/s); a shift function a_T(T) carries it to other temperatures by time–temperature
+superposition, G*(ω, T) = G*(ω a_T(T), T_ref). Moduli are **shear** moduli in Pa (tensile
+data become shear by G = E/3, incompressible rubber). Evaluation runs in Rust, in parallel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rubbertrac_rs import _core
+from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._validation import as_float_array, finite
+from rubbertrac_rs.material._shift import Shift, as_points, as_shift
+
+__all__ = ["MasterCurve", "MasterCurveValues"]
+
+_QUANTITIES = ("storage", "loss", "modulus", "tan_delta", "loss_compliance")
+
+
+@dataclass(frozen=True, eq=False)
+class MasterCurveValues:
+    """Everything :meth:`MasterCurve.evaluate` computes at broadcast (ω, T) points.
+
+    Attributes
+    ----------
+    storage, loss : ndarray of float64
+        G′ and G″ in Pa.
+    modulus : ndarray of float64
+        |G*| = √(G′² + G″²) in Pa.
+    tan_delta : ndarray of float64
+        tan δ = G″/G′.
+    loss_compliance : ndarray of float64
+        J″ = G″/|G*|² in 1/Pa (Eq. 6).
+    extrapolated : ndarray of bool
+        True where the reduced frequency ω a_T(T) lay outside a tabulated master curve and
+        the value was extrapolated (only possible with ``extrapolate=True``); all False for a
+        Prony series.
+    """
+
+    storage: NDArray[np.float64]
+    loss: NDArray[np.float64]
+    modulus: NDArray[np.float64]
+    tan_delta: NDArray[np.float64]
+    loss_compliance: NDArray[np.float64]
+    extrapolated: NDArray[np.bool_]
+
+
+def _flat(a: NDArray[np.float64], shape: tuple[int, ...]) -> NDArray[np.float64]:
+    """``a`` as a 1-D contiguous operand of the kernel: as is, one value, or broadcast."""
+    if a.shape == shape:
+        return a.reshape(-1)
+    if a.size == 1:
+        return a.reshape(1)
+    return np.ascontiguousarray(np.broadcast_to(a, shape)).reshape(-1)
+
+
+class MasterCurve:
+    """A viscoelastic master curve G*(ω, T) = G*(ω a_T(T), T_ref) in shear (MODEL.md §7).
+
+    Build it with :meth:`from_table` (measured G′, G″, interpolated in log–log) or
+    :meth:`from_prony` (generalised Maxwell model), and evaluate it with :meth:`storage`,
+    :meth:`loss`, :meth:`modulus`, :meth:`tan_delta`, :meth:`loss_compliance` or
+    :meth:`evaluate` at ω in rad/s and T in °C, broadcasting like NumPy. Calling
+    ``MasterCurve()`` directly raises ``TypeError`` (there is no curve without its data).
+
+    Attributes
+    ----------
+    t_ref : float
+        Reference temperature in °C.
+    shift : WLF, Arrhenius, ShiftTable or None
+        The shift function; None: the curve is known at T = t_ref only.
+    kind : str
+        ``"table"`` or ``"prony"``.
+    extrapolate : bool
+        Whether a table curve continues beyond its measured range (always True for a Prony
+        series, which is defined at every ω).
+    omega_range : (float, float) or None
+        The measured range of a table curve in rad/s at T_ref; None for a Prony series.
+    """
+
+    t_ref: float
+    shift: Shift | None
+    kind: str
+    extrapolate: bool
+    omega_range: tuple[float, float] | None
+    _kernel: _core.MasterCurveKernel
+
+    def __init__(self) -> None:
+        raise TypeError("use MasterCurve.from_table(...) or MasterCurve.from_prony(...)")
+
+    @classmethod
+    def _new(
+        cls,
+        kernel: _core.MasterCurveKernel,
+        t_ref: float,
+        shift: Shift | None,
+        kind: str,
+        ext: bool,
+    ) -> MasterCurve:
+        obj = cls.__new__(cls)
+        obj._kernel = kernel
+        obj.t_ref, obj.shift, obj.kind, obj.extrapolate = t_ref, shift, kind, ext
+        obj.omega_range = kernel.omega_range()
+        return obj
+
+    @classmethod
+    def from_table(
+        cls,
+        frequency: ArrayLike,
+        storage: ArrayLike,
+        loss: ArrayLike,
+        *,
+        t_ref: float,
+        unit: str = "Hz",
+        modulus: str = "shear",
+        shift: Any = None,
+        extrapolate: bool = False,
+    ) -> MasterCurve:
+        """A master curve from a measured table of G′ and G″ (or E′ and E″) at ``t_ref``.
+
+        Between the points, log G′ and log G″ are interpolated over log ω by monotone
+        piecewise-cubic Hermite interpolation (PCHIP, Fritsch–Carlson; SciPy's
+        ``PchipInterpolator`` in log–log): it passes through the points exactly and never
+        overshoots between monotone neighbours. A reduced frequency ω a_T(T) outside the
+        measured range is refused, unless ``extrapolate=True``: then each curve continues as
+        the straight line in log–log with its end slope (a power law), and
+        :meth:`evaluate` flags those points in ``.extrapolated``.
+
+        Parameters
+        ----------
+        frequency : array_like, shape (n,)
+            Frequencies, n ≥ 2, finite, > 0, strictly increasing or strictly decreasing; two
+            frequencies equal to within a relative 1e-9 are a duplicate (refused: merge them).
+        storage, loss : array_like, shape (n,)
+            Storage and loss moduli in Pa, finite and > 0.
+        t_ref : float
+            Reference temperature of the table in °C.
+        unit : {"Hz", "rad/s"}
+            Unit of ``frequency``: ordinary frequency f (ω = 2π f) or angular frequency ω.
+        modulus : {"shear", "tensile"}
+            ``"tensile"``: the table holds E′, E″ and is converted to shear by G = E/3
+            (incompressible rubber, ν = 1/2).
+        shift : WLF, Arrhenius, ShiftTable, (T, log10_aT) or None
+            The shift function, referred to ``t_ref`` (a law's own ``t_ref`` must equal it; a
+            table must give log10 a_T(t_ref) = 0 within 1e-9). None: evaluation at
+            T = t_ref only.
+        extrapolate : bool
+            Continue beyond the measured range (flagged) instead of refusing.
+
+        Returns
+        -------
+        MasterCurve
+
+        Raises
+        ------
+        InvalidDataError
+            Empty, non-numeric, non-finite, ≤ 0, non-monotone or duplicate frequencies;
+            moduli ≤ 0 or non-finite; lengths that differ; a shift not referred to ``t_ref``.
+        InsufficientDataError
+            Fewer than two points.
+        InvalidParameterError
+            Unknown ``unit`` or ``modulus``; ``t_ref`` not finite; ``extrapolate`` not a bool;
+            ``shift`` of an unknown kind.
+        """
+        if unit not in ("Hz", "rad/s"):
+            raise InvalidParameterError(f'unit must be "Hz" or "rad/s", got {unit!r}')
+        if modulus not in ("shear", "tensile"):
+            raise InvalidParameterError(f'modulus must be "shear" or "tensile", got {modulus!r}')
+        if not isinstance(extrapolate, bool | np.bool_):
+            raise InvalidParameterError(f"extrapolate must be True or False, got {extrapolate!r}")
+        tr = finite("t_ref", t_ref)
+        s = as_shift(shift)
+        f = as_float_array("frequency", frequency, ndim=(1,))
+        gp = as_float_array("storage", storage, ndim=(1,))
+        gpp = as_float_array("loss", loss, ndim=(1,))
+        omega = 2.0 * np.pi * f if unit == "Hz" else f
+        if modulus == "tensile":
+            gp, gpp = gp / 3.0, gpp / 3.0
+        kernel = _core.MasterCurveKernel.table(
+            omega, gp, gpp, bool(extrapolate), tr, None if s is None else s._kernel
+        )
+        return cls._new(kernel, tr, s, "table", bool(extrapolate))
+
+    @classmethod
+    def from_prony(
+        cls, g_inf: float, g_i: ArrayLike, tau_i: ArrayLike, *, t_ref: float, shift: Any = None
+    ) -> MasterCurve:
+        r"""A master curve from a Prony series (generalised Maxwell model, shear) at ``t_ref``.
+
+        .. math::
+
+            G'(\omega) = G_\infty + \sum_i g_i \frac{\omega^2\tau_i^2}{1 + \omega^2\tau_i^2},
+            \qquad G''(\omega) = \sum_i g_i \frac{\omega\tau_i}{1 + \omega^2\tau_i^2}
+
+        the Fourier transform of G(t) = G∞ + Σ g_i exp(−t/τ_i), evaluated at the reduced
+        frequency ω a_T(T). G′ and G″ come from one relaxation spectrum, so they satisfy the
+        Kramers–Kronig relations exactly.
+
+        Parameters
+        ----------
+        g_inf : float
+            Equilibrium (rubbery) modulus G∞ in Pa, ≥ 0.
+        g_i : array_like, shape (m,)
+            Moduli of the Maxwell terms in Pa, ≥ 0 (m may be 0: an elastic solid).
+        tau_i : array_like, shape (m,)
+            Relaxation times in s, > 0.
+        t_ref : float
+            Reference temperature in °C.
+        shift : WLF, Arrhenius, ShiftTable, (T, log10_aT) or None
+            As in :meth:`from_table`.
+
+        Raises
+        ------
+        InvalidParameterError
+            ``g_inf`` not finite or < 0; ``t_ref`` not finite; ``shift`` of an unknown kind.
+        InvalidDataError
+            ``g_i`` < 0 or ``tau_i`` ≤ 0 or non-finite, lengths that differ, all moduli 0;
+            a shift not referred to ``t_ref``.
+        """
+        g0 = finite("g_inf", g_inf)
+        tr = finite("t_ref", t_ref)
+        s = as_shift(shift)
+        g = as_float_array("g_i", g_i, ndim=(1,), allow_empty=True)
+        tau = as_float_array("tau_i", tau_i, ndim=(1,), allow_empty=True)
+        kernel = _core.MasterCurveKernel.prony(g0, g, tau, tr, None if s is None else s._kernel)
+        return cls._new(kernel, tr, s, "prony", True)
+
+    def _eval(
+        self, omega: ArrayLike, T: ArrayLike, quantities: tuple[str, ...], flags: bool
+    ) -> Any:
+        w, t = as_points("omega", omega), as_points("T", T)
+        try:
+            shape = np.broadcast_shapes(w.shape, t.shape)
+        except ValueError:
+            raise InvalidDataError(
+                f"omega of shape {w.shape} and T of shape {t.shape} do not broadcast together"
+            ) from None
+        if int(np.prod(shape)) == 0:
+            return [np.empty(shape) for _ in quantities], np.zeros(shape, bool)
+        values, ext = self._kernel.evaluate(
+            _flat(w, shape), _flat(t, shape), list(quantities), flags
+        )
+        out = [v.reshape(shape) for v in values]
+        return out, None if ext is None else ext.reshape(shape)
+
+    def _one(self, quantity: str, omega: ArrayLike, T: ArrayLike) -> Any:
+        (v,), _ = self._eval(omega, T, (quantity,), False)
+        return v[()]
+
+    def storage(self, omega: ArrayLike, T: ArrayLike) -> Any:
+        """Storage modulus G′(ω, T) = G′(ω a_T(T), T_ref) in Pa.
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency in rad/s, finite and > 0.
+        T : array_like
+            Temperature in °C; broadcast against ``omega`` like a NumPy ufunc.
+
+        Returns
+        -------
+        float or ndarray of float64
+            The broadcast shape of ``omega`` and ``T`` (a NumPy scalar for scalars).
+
+        Raises
+        ------
+        InvalidDataError
+            ``omega`` ≤ 0 or non-finite; ``T`` non-finite, at or below the WLF singularity,
+            outside a shift table, or ≠ t_ref without a shift; shapes that do not broadcast;
+            a reduced frequency outside a table curve without ``extrapolate=True``.
+        """
+        return self._one("storage", omega, T)
+
+    def loss(self, omega: ArrayLike, T: ArrayLike) -> Any:
+        """Loss modulus G″(ω, T) in Pa; arguments, domain and errors as :meth:`storage`."""
+        return self._one("loss", omega, T)
+
+    def modulus(self, omega: ArrayLike, T: ArrayLike) -> Any:
+        """|G*(ω, T)| = √(G′² + G″²) in Pa; arguments, domain and errors as :meth:`storage`."""
+        return self._one("modulus", omega, T)
+
+    def tan_delta(self, omega: ArrayLike, T: ArrayLike) -> Any:
+        """Loss factor tan δ = G″/G′ (dimensionless); as :meth:`storage`."""
+        return self._one("tan_delta", omega, T)
+
+    def loss_compliance(self, omega: ArrayLike, T: ArrayLike) -> Any:
+        """Loss compliance J″ = G″/|G*|² in 1/Pa (Eq. 6), the quantity of the hysteresis
+        friction; arguments, domain and errors as :meth:`storage`."""
+        return self._one("loss_compliance", omega, T)
+
+    def evaluate(self, omega: ArrayLike, T: ArrayLike) -> MasterCurveValues:
+        """G′, G″, |G*|, tan δ and J″ (Eq. 6) in one pass, with the extrapolation flags.
+
+        Arguments and errors as :meth:`storage`; the fields are arrays of the broadcast shape.
+        """
+        values, ext = self._eval(omega, T, _QUANTITIES, True)
+        storage, loss, modulus, tan_delta, loss_compliance = values
+        return MasterCurveValues(storage, loss, modulus, tan_delta, loss_compliance, ext)
+
+    def __repr__(self) -> str:
+        rng = ""
+        if self.omega_range is not None:
+            rng = f", omega {self.omega_range[0]:.3g} … {self.omega_range[1]:.3g} rad/s"
+        return f"MasterCurve({self.kind}, t_ref={self.t_ref:g} °C{rng}, shift={self.shift!r})"

@@ -1,0 +1,83 @@
+//! Prony series (generalised Maxwell model, shear) at the reference temperature (MODEL.md §7).
+//!
+//! G(t) = G∞ + Σ g_i e^(−t/τ_i), and its Fourier transform
+//!
+//! ```text
+//! G′(ω) = G∞ + Σ g_i ω²τ_i² / (1 + ω²τ_i²),     G″(ω) = Σ g_i ωτ_i / (1 + ω²τ_i²),
+//! ```
+//!
+//! G′ and G″ from the same discrete relaxation spectrum {(g_i, τ_i)}, hence Kramers–Kronig
+//! consistent by construction. Each term is evaluated as g/(1 + 1/x²) and g/(x + 1/x) with
+//! x = ωτ, exact in the limits x → 0 and x → ∞ (no ∞/∞).
+
+use crate::error::{Error, Result};
+
+/// A generalised Maxwell model: G∞ ≥ 0 and terms (g_i ≥ 0, τ_i > 0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prony {
+    g_inf: f64,
+    g: Vec<f64>,
+    tau: Vec<f64>,
+}
+
+impl Prony {
+    /// The series G∞ + Σ g_i e^(−t/τ_i): `g_inf` ≥ 0 (Pa), `g` ≥ 0 (Pa), `tau` > 0 (s), all
+    /// finite, `g` and `tau` of the same length (may be empty: a purely elastic solid), and not
+    /// all moduli zero.
+    pub fn new(g_inf: f64, g: &[f64], tau: &[f64]) -> Result<Self> {
+        if !(g_inf.is_finite() && g_inf >= 0.0) {
+            return Err(Error::parameter("g_inf", g_inf, "finite and >= 0"));
+        }
+        if g.len() != tau.len() {
+            return Err(Error::data(
+                "tau_i",
+                format!("{} relaxation times for {} moduli g_i", tau.len(), g.len()),
+            ));
+        }
+        if let Some(i) = g.iter().position(|v| !(v.is_finite() && *v >= 0.0)) {
+            return Err(Error::data("g_i", format!("value {} at index {i}; must be finite and >= 0", g[i])));
+        }
+        if let Some(i) = tau.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(Error::data(
+                "tau_i",
+                format!("value {} at index {i}; must be finite and > 0", tau[i]),
+            ));
+        }
+        if g_inf == 0.0 && g.iter().all(|&v| v == 0.0) {
+            return Err(Error::data("g_i", "every modulus (g_inf and all g_i) is 0: no material"));
+        }
+        Ok(Prony { g_inf, g: g.to_vec(), tau: tau.to_vec() })
+    }
+
+    /// G∞ (Pa).
+    pub fn g_inf(&self) -> f64 {
+        self.g_inf
+    }
+
+    /// The moduli g_i (Pa).
+    pub fn g(&self) -> &[f64] {
+        &self.g
+    }
+
+    /// The relaxation times τ_i (s).
+    pub fn tau(&self) -> &[f64] {
+        &self.tau
+    }
+
+    /// (G′, G″) in Pa at the (reduced) angular frequency ω ≥ 0 (rad/s; +∞ allowed).
+    pub fn eval(&self, omega: f64) -> (f64, f64) {
+        let mut gp = self.g_inf;
+        let mut gpp = 0.0;
+        for (&g, &tau) in self.g.iter().zip(&self.tau) {
+            let x = omega * tau;
+            let r = 1.0 / x;
+            gp += g / (1.0 + r * r);
+            gpp += g / (x + r);
+        }
+        (gp, gpp)
+    }
+}
+
+#[cfg(test)]
+#[path = "tests/prony.rs"]
+mod tests;

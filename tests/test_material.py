@@ -1,0 +1,440 @@
+"""Viscoelastic master curves and shift factors (MODEL.md §7), against NumPy references.
+
+The references below are written for clarity: the Prony sums in their textbook form
+ω²τ²/(1 + ω²τ²), the WLF and Arrhenius laws in °C → K as printed, and SciPy's
+``PchipInterpolator`` for the log–log table interpolation.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import rubbertrac_rs as rt
+from hypothesis import given
+from hypothesis import strategies as st
+from numpy.typing import NDArray
+from rubbertrac_rs import _core
+from scipy.interpolate import PchipInterpolator
+
+R = 8.31446261815324  # J/(mol K)
+P, D, I = rt.InvalidParameterError, rt.InvalidDataError, rt.InsufficientDataError  # noqa: E741
+
+# ------------------------------------------------------------------------------------------
+# NumPy references
+# ------------------------------------------------------------------------------------------
+
+
+def prony_numpy(
+    g_inf: float, g: NDArray[np.float64], tau: NDArray[np.float64], w: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """G′, G″ of a generalised Maxwell model at angular frequencies ``w`` (textbook form)."""
+    wt = np.multiply.outer(w, tau)
+    gp = g_inf + np.sum(g * wt**2 / (1.0 + wt**2), axis=-1)
+    gpp = np.sum(g * wt / (1.0 + wt**2), axis=-1)
+    return gp, gpp
+
+
+def wlf_numpy(c1: float, c2: float, t_ref: float, T: Any) -> Any:
+    return -c1 * (np.asarray(T) - t_ref) / (c2 + np.asarray(T) - t_ref)
+
+
+def arrhenius_numpy(ea: float, t_ref: float, T: Any) -> Any:
+    return ea / (R * np.log(10.0)) * (1.0 / (np.asarray(T) + 273.15) - 1.0 / (t_ref + 273.15))
+
+
+terms = st.integers(1, 6).flatmap(
+    lambda m: st.tuples(
+        st.lists(st.floats(1e3, 1e9), min_size=m, max_size=m),
+        st.lists(st.floats(-8.0, 4.0), min_size=m, max_size=m),
+    )
+)
+
+# ------------------------------------------------------------------------------------------
+# Prony series
+# ------------------------------------------------------------------------------------------
+
+
+@given(
+    terms,
+    st.floats(0.0, 1e7),
+    st.lists(st.floats(-6.0, 6.0), min_size=1, max_size=20),
+    st.floats(-30.0, 120.0),
+)
+def test_prony_matches_the_numpy_formula_at_the_reduced_frequency(
+    spectrum: Any, g_inf: float, log_w: list[float], T: float
+) -> None:
+    g, log_tau = np.array(spectrum[0]), np.array(spectrum[1])
+    tau = 10.0**log_tau
+    wlf = rt.WLF(8.86, 101.6, 20.0)
+    c = rt.MasterCurve.from_prony(g_inf, g, tau, t_ref=20.0, shift=wlf)
+    w = 10.0 ** np.array(log_w)
+    gp, gpp = prony_numpy(g_inf, g, tau, w * 10.0 ** wlf_numpy(8.86, 101.6, 20.0, T))
+    np.testing.assert_allclose(c.storage(w, T), gp, rtol=1e-11)
+    np.testing.assert_allclose(c.loss(w, T), gpp, rtol=1e-11)
+    np.testing.assert_allclose(c.modulus(w, T), np.hypot(gp, gpp), rtol=1e-11)
+    np.testing.assert_allclose(c.tan_delta(w, T), gpp / gp, rtol=1e-11)
+    np.testing.assert_allclose(c.loss_compliance(w, T), gpp / (gp**2 + gpp**2), rtol=1e-11)
+
+
+@given(terms, st.floats(0.0, 1e7), st.floats(-5.0, 5.0))
+def test_prony_storage_and_loss_satisfy_kramers_kronig(
+    spectrum: Any, g_inf: float, log_w: float
+) -> None:
+    r"""G′ predicted from G″ by the Kramers–Kronig relation equals the G′ the code returns.
+
+    Why this holds: with G* = G′ + iG″, f(ω) = G*(ω) − G′(∞) of a Prony series is a sum of
+    g_i iωτ_i/(1 + iωτ_i) − g_i = −g_i/(1 + iωτ_i): poles at ω = i/τ_i only, |f| → 0 as
+    |ω| → ∞, G′ even and G″ odd in ω. Cauchy's theorem on the half plane without poles gives
+
+    .. math:: G'(\omega) - G'(\infty)
+              = -\frac{2}{\pi}\int_0^\infty \frac{x G''(x) - \omega G''(\omega)}{x^2 - \omega^2}\,dx
+
+    (the principal value removed by subtracting ω G″(ω), whose own integral vanishes), and at
+    ω → 0 the sum rule G′(∞) − G′(0) = (2/π) ∫ G″(x) d ln x. Both sides are computed from the
+    library's output (G″ on a log grid, trapezoid in ln x); a storage and loss taken from
+    different spectra (a τ for ωτ swapped, a 2π lost in one of them) fails.
+    """
+    g, tau = np.array(spectrum[0]), 10.0 ** np.array(spectrum[1])
+    c = rt.MasterCurve.from_prony(g_inf, g, tau, t_ref=0.0)
+    w = 10.0**log_w
+    # ln x on a fine grid, 12 decades beyond ω and every 1/τ on both sides; no node at x = ω
+    lo = math.log(min(w, 1.0 / tau.max())) - 12 * math.log(10)
+    hi = math.log(max(w, 1.0 / tau.min())) + 12 * math.log(10)
+    s = np.arange(lo, hi, 0.005) + 0.0012345
+    x = np.exp(s)
+    gpp_x, gpp_w = c.loss(x, 0.0), c.loss(w, 0.0)
+    integrand = (x * gpp_x - w * gpp_w) / (x**2 - w**2) * x  # dx = x ds
+    predicted = g_inf + g.sum() - 2.0 / np.pi * np.trapezoid(integrand, s)
+    assert c.storage(w, 0.0) == pytest.approx(predicted, rel=1e-6, abs=1e-7 * g.sum())
+    sum_rule = 2.0 / np.pi * np.trapezoid(gpp_x, s)
+    assert sum_rule == pytest.approx(g.sum(), rel=1e-6)
+
+
+def test_prony_limits_are_the_relaxed_and_glassy_moduli() -> None:
+    c = rt.MasterCurve.from_prony(1e6, [1e8, 1e7], [1e-6, 1e-2], t_ref=0.0)
+    assert c.storage(1e-12, 0.0) == pytest.approx(1e6, rel=1e-9)
+    assert c.storage(1e14, 0.0) == pytest.approx(1e6 + 1.1e8, rel=1e-9)
+    assert c.loss(1e-300, 0.0) < 1e-280 and c.loss(1e300, 0.0) < 1e-280
+
+
+# ------------------------------------------------------------------------------------------
+# Shift functions
+# ------------------------------------------------------------------------------------------
+
+
+@given(
+    st.floats(1.0, 40.0),
+    st.floats(10.0, 300.0),
+    st.floats(-80.0, 100.0),
+    st.lists(st.floats(-0.99, 5.0), min_size=1, max_size=10),
+)
+def test_wlf_matches_its_closed_form(c1: float, c2: float, t_ref: float, frac: list[float]) -> None:
+    T = t_ref + c2 * np.array(frac)  # above the singularity T_ref − C2
+    T = T[T > -273.15]  # and above absolute zero, which the library refuses
+    got = rt.WLF(c1, c2, t_ref).log_at(T)
+    np.testing.assert_allclose(got, wlf_numpy(c1, c2, t_ref, T), rtol=1e-12, atol=1e-12)
+    assert rt.WLF(c1, c2, t_ref).log_at(t_ref) == 0.0
+
+
+@given(st.floats(1e3, 5e5), st.floats(-100.0, 200.0), st.lists(st.floats(-200.0, 500.0)))
+def test_arrhenius_matches_its_closed_form(ea: float, t_ref: float, T: list[float]) -> None:
+    got = rt.Arrhenius(ea, t_ref).log_at(np.array(T))
+    want = arrhenius_numpy(ea, t_ref, np.array(T))
+    np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-11)
+
+
+def test_log_at_broadcasts_and_returns_scalars_for_scalars() -> None:
+    w = rt.WLF(17.44, 51.6, -50.0)
+    assert isinstance(w.log_at(-40.0), np.floating)
+    assert w.log_at(np.zeros((3, 2))).shape == (3, 2)
+    assert w.log_at([]).shape == (0,)
+
+
+@pytest.mark.parametrize(
+    "shift",
+    [
+        rt.WLF(8.86, 101.6, 20.0),
+        rt.Arrhenius(80e3, 20.0),
+        rt.ShiftTable([60.0, 20.0, 0.0, -20.0], [-3.0, 0.0, 2.0, 5.0]),
+    ],
+    ids=["WLF", "Arrhenius", "table"],
+)
+def test_change_of_reference_temperature_is_consistent(shift: Any) -> None:
+    T1 = 5.0
+    new = shift.with_reference(T1)
+    T = np.linspace(-15.0, 55.0, 29)
+    np.testing.assert_allclose(new.log_at(T), shift.log_at(T) - shift.log_at(T1), atol=1e-12)
+    assert abs(new.log_at(T1)) < 1e-15
+    # the same material described at T1: τ' = τ a_T(T1), a'_T = a_T / a_T(T1)
+    g, tau = np.array([1e8, 3e7, 1e6]), np.array([1e-7, 1e-4, 1e-1])
+    old = rt.MasterCurve.from_prony(2e6, g, tau, t_ref=20.0, shift=shift)
+    moved = rt.MasterCurve.from_prony(2e6, g, tau * 10.0 ** shift.log_at(T1), t_ref=T1, shift=new)
+    w = np.logspace(-4, 6, 21)[:, None]
+    np.testing.assert_allclose(moved.storage(w, T), old.storage(w, T), rtol=1e-11)
+    np.testing.assert_allclose(moved.loss(w, T), old.loss(w, T), rtol=1e-11)
+
+
+@given(st.floats(-40.0, 90.0), st.floats(-40.0, 90.0), st.floats(-4.0, 4.0))
+def test_time_temperature_superposition_shift_then_unshift(
+    T1: float, T2: float, log_w: float
+) -> None:
+    wlf = rt.WLF(8.86, 101.6, 20.0)
+    c = rt.MasterCurve.from_prony(1e6, [1e8, 1e7, 1e6], [1e-7, 1e-4, 1e-1], t_ref=20.0, shift=wlf)
+    w = 10.0**log_w
+    # G*(ω, T1) = G*(ω a_T(T1) / a_T(T2), T2): both are the curve at ω a_T(T1)
+    w2 = w * 10.0 ** (wlf.log_at(T1) - wlf.log_at(T2))
+    assert c.storage(w, T1) == pytest.approx(c.storage(w2, T2), rel=1e-10)
+    assert c.loss(w, T1) == pytest.approx(c.loss(w2, T2), rel=1e-10)
+
+
+# ------------------------------------------------------------------------------------------
+# Tables
+# ------------------------------------------------------------------------------------------
+
+positive_table = st.integers(2, 25).flatmap(
+    lambda n: st.tuples(
+        st.lists(st.floats(0.01, 2.0), min_size=n, max_size=n),  # log10 ω steps
+        st.lists(st.floats(-3.0, 3.0), min_size=n, max_size=n),  # log10 G′ steps
+        st.lists(st.floats(-3.0, 3.0), min_size=n, max_size=n),  # log10 G″ steps
+    )
+)
+
+
+def _table(data: Any, monotone: bool = False) -> tuple[NDArray[np.float64], ...]:
+    lw = np.cumsum(data[0]) - 3.0
+    sp = np.abs(data[1]) if monotone else np.array(data[1])
+    return 10.0**lw, 10.0 ** (6.0 + np.cumsum(sp)), 10.0 ** (5.0 + np.cumsum(data[2]))
+
+
+@given(positive_table)
+def test_table_reproduces_its_nodes_exactly(data: Any) -> None:
+    w, gp, gpp = _table(data)
+    c = rt.MasterCurve.from_table(w, gp, gpp, t_ref=25.0, unit="rad/s")
+    np.testing.assert_array_equal(c.storage(w, 25.0), gp)
+    np.testing.assert_array_equal(c.loss(w, 25.0), gpp)
+    f = w / (2 * np.pi)
+    h = rt.MasterCurve.from_table(f, 3 * gp, 3 * gpp, t_ref=25.0, modulus="tensile")
+    np.testing.assert_array_equal(h.storage(2 * np.pi * f, 25.0), 3 * gp / 3.0)
+
+
+@given(positive_table)
+def test_table_matches_scipy_pchip_in_log_log(data: Any) -> None:
+    w, gp, gpp = _table(data)
+    c = rt.MasterCurve.from_table(w, gp, gpp, t_ref=25.0, unit="rad/s")
+    x = np.linspace(np.log10(w[0]), np.log10(w[-1]), 157)
+    for got, y in ((c.storage(10.0**x, 25.0), gp), (c.loss(10.0**x, 25.0), gpp)):
+        want = 10.0 ** PchipInterpolator(np.log10(w), np.log10(y))(x)
+        np.testing.assert_allclose(got, want, rtol=1e-12)
+
+
+@given(positive_table)
+def test_table_never_overshoots_and_is_monotone_between_monotone_nodes(data: Any) -> None:
+    w, gp, gpp = _table(data, monotone=True)
+    c = rt.MasterCurve.from_table(w, gp, gpp, t_ref=25.0, unit="rad/s")
+    t = np.linspace(0.0, 1.0, 41)
+    lw = np.log10(w)
+    x = 10.0 ** (lw[:-1, None] + t * np.diff(lw)[:, None])  # 41 points per interval
+    s, loss = c.storage(x, 25.0), c.loss(x, 25.0)
+    assert np.all(np.diff(s, axis=1) >= -1e-12 * s[:, 1:])  # G′ nodes are non-decreasing
+    for v, y in ((s, gp), (loss, gpp)):  # within every interval: between its end values
+        lo, hi = np.minimum(y[:-1], y[1:]), np.maximum(y[:-1], y[1:])
+        assert np.all(v >= lo[:, None] * (1 - 1e-12)) and np.all(v <= hi[:, None] * (1 + 1e-12))
+
+
+def test_table_refuses_outside_its_range_and_flags_extrapolation() -> None:
+    w = np.logspace(0, 4, 9)
+    gp, gpp = 1e6 * w**0.3, 1e5 * w**0.1
+    c = rt.MasterCurve.from_table(w, gp, gpp, t_ref=20.0, unit="rad/s")
+    with pytest.raises(D, match=r"omega.*outside the measured master curve.*extrapolate=True"):
+        c.storage([10.0, 1e5], 20.0)
+    e = rt.MasterCurve.from_table(w, gp, gpp, t_ref=20.0, unit="rad/s", extrapolate=True)
+    v = e.evaluate([0.1, 10.0, 1e6], 20.0)
+    np.testing.assert_array_equal(v.extrapolated, [True, False, True])
+    # continued with the end slopes in log–log (here the exact power laws)
+    np.testing.assert_allclose(v.storage, 1e6 * np.array([0.1, 10.0, 1e6]) ** 0.3, rtol=1e-12)
+    np.testing.assert_allclose(v.loss, 1e5 * np.array([0.1, 10.0, 1e6]) ** 0.1, rtol=1e-12)
+    assert not c.evaluate(10.0, 20.0).extrapolated
+
+
+# ------------------------------------------------------------------------------------------
+# The shared pyvisco master curve (EMS-CA, tensile, Hz, MPa, °C; T_ref = −5 °C)
+# ------------------------------------------------------------------------------------------
+
+
+def _pyvisco(data_dir: Path) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    d = data_dir / "pyvisco"
+    master = np.loadtxt(d / "freq_user_master.csv", delimiter=",", skiprows=2)
+    shifts = np.loadtxt(
+        d / "freq_user_master__shift_factors.csv", delimiter=",", skiprows=2, encoding="utf-8-sig"
+    )
+    return master, shifts
+
+
+def test_pyvisco_master_curve_repeats_a_frequency_and_is_refused_as_is(data_dir: Path) -> None:
+    # rows 162 and 163: f = 10^3.2 Hz twice (4e-15 apart) with E′ 5 % apart, two overlapping
+    # isotherm segments of the merge; interpolating them would be a step, so it is refused
+    master, _ = _pyvisco(data_dir)
+    with pytest.raises(D, match=r"frequency: duplicate .* at indices 162 and 163"):
+        rt.MasterCurve.from_table(
+            master[:, 0], master[:, 1], master[:, 2], t_ref=-5.0, modulus="tensile"
+        )
+
+
+def test_pyvisco_master_curve_loads_and_evaluates(data_dir: Path) -> None:
+    master, shifts = _pyvisco(data_dir)
+    # the repeated frequency merged into one row, the log–log midpoint of the two
+    dup = 162
+    merged = np.sqrt(master[dup] * master[dup + 1])
+    master = np.vstack([master[:dup], merged, master[dup + 2 :]])
+    f, e1, e2 = master[:, 0], master[:, 1] * 1e6, master[:, 2] * 1e6  # Hz, Pa
+    shift = rt.ShiftTable(shifts[:, 0], shifts[:, 1])
+    c = rt.MasterCurve.from_table(
+        f, e1, e2, t_ref=-5.0, unit="Hz", modulus="tensile", shift=(shifts[:, 0], shifts[:, 1])
+    )
+    w = 2 * np.pi * f
+    np.testing.assert_array_equal(c.storage(w, -5.0), e1 / 3.0)
+    np.testing.assert_array_equal(c.loss(w, -5.0), e2 / 3.0)
+    np.testing.assert_array_equal(shift.log_at(shifts[:, 0]), shifts[:, 1])
+    # at each tabulated temperature, ω / a_T(T) lands on the nodes again
+    for T, la in shifts[::4]:
+        inside = (np.log10(f) - la > -12) & (np.log10(f) - la < 14)
+        got = c.storage(w[inside] / 10.0**la, T)
+        np.testing.assert_allclose(got, e1[inside] / 3.0, rtol=1e-9)
+    # 1–10 Hz over the table's −50 … 100 °C stays inside 1e-12 … 1e14 Hz reduced (log a_T from
+    # +12.75 to −11.7): in range, finite, positive
+    v = c.evaluate(2 * np.pi * np.logspace(0, 1, 7)[:, None], np.linspace(-50, 100, 16))
+    assert v.storage.shape == (7, 16) and not v.extrapolated.any()
+    assert np.all(np.isfinite(v.loss_compliance)) and np.all(v.modulus > 0)
+    # glassy at −50 °C, rubbery at 100 °C (the measured rubbery plateau is noisy, ±5 %, so
+    # |G*| is not strictly monotone in T there): ~1 GPa against ~10 MPa at every frequency
+    assert np.all(v.modulus[:, 0] > 5e8) and np.all(v.modulus[:, -1] < 5e7)
+    # 100 Hz at −50 °C is 5.6e14 Hz reduced: refused, or flagged with extrapolate=True
+    with pytest.raises(D, match="extrapolate=True"):
+        c.storage(2 * np.pi * 100.0, -50.0)
+    x = rt.MasterCurve.from_table(
+        f, e1, e2, t_ref=-5.0, modulus="tensile", shift=shift, extrapolate=True
+    )
+    assert x.evaluate(2 * np.pi * np.array([10.0, 100.0]), -50.0).extrapolated.tolist() == [
+        False,
+        True,
+    ]
+
+
+# ------------------------------------------------------------------------------------------
+# Bad input
+# ------------------------------------------------------------------------------------------
+
+_W = np.logspace(0, 3, 4)
+_G1, _G2 = np.array([1e6, 2e6, 4e6, 8e6]), np.array([1e5, 2e5, 3e5, 4e5])
+
+
+def _from_table(**kw: Any) -> Any:
+    args = {"frequency": _W, "storage": _G1, "loss": _G2, "t_ref": 20.0} | kw
+    return rt.MasterCurve.from_table(
+        args.pop("frequency"), args.pop("storage"), args.pop("loss"), **args
+    )
+
+
+BAD: list[Any] = [
+    ("freq-non-monotone", lambda: _from_table(frequency=[1.0, 10.0, 5.0, 100.0]), D, "frequency"),
+    ("freq-duplicate", lambda: _from_table(frequency=[1.0, 10.0, 10.0, 100.0]), D, "duplicate"),
+    (
+        "freq-near-duplicate",
+        lambda: _from_table(frequency=[1, 10, 10 + 1e-12, 100]),
+        D,
+        "duplicate",
+    ),
+    ("freq-zero", lambda: _from_table(frequency=[0.0, 1.0, 2.0, 3.0]), D, "frequency"),
+    ("storage-negative", lambda: _from_table(storage=-_G1), D, "storage"),
+    ("loss-nan", lambda: _from_table(loss=[1e5, np.nan, 1e5, 1e5]), D, "loss"),
+    ("loss-short", lambda: _from_table(loss=_G2[:3]), D, "loss"),
+    ("one-point", lambda: _from_table(frequency=[1.0], storage=[1e6], loss=[1e5]), I, "frequency"),
+    ("unit-unknown", lambda: _from_table(unit="kHz"), P, "unit"),
+    ("modulus-unknown", lambda: _from_table(modulus="bulk"), P, "modulus"),
+    ("extrapolate-str", lambda: _from_table(extrapolate="yes"), P, "extrapolate"),
+    ("t_ref-nan", lambda: _from_table(t_ref=np.nan), P, "t_ref"),
+    ("shift-other-t_ref", lambda: _from_table(shift=rt.WLF(8.86, 101.6, 0.0)), D, "shift"),
+    ("shift-table-not-zero", lambda: _from_table(shift=([0.0, 40.0], [1.0, -0.5])), D, "shift"),
+    ("shift-unknown", lambda: _from_table(shift="WLF"), P, "shift"),
+    ("wlf-c2-zero", lambda: rt.WLF(8.86, 0.0, 20.0), P, "c2"),
+    ("wlf-c1-nan", lambda: rt.WLF(np.nan, 101.6, 20.0), P, "c1"),
+    ("arrhenius-negative", lambda: rt.Arrhenius(-1.0, 20.0), P, "activation_energy"),
+    ("arrhenius-t_ref-absolute-zero", lambda: rt.Arrhenius(8e4, -273.15), P, "t_ref"),
+    ("table-one-row", lambda: rt.ShiftTable([20.0], [0.0]), I, "temperature"),
+    ("table-duplicate", lambda: rt.ShiftTable([0.0, 0.0, 1.0], [1, 0, 0]), D, "temperature"),
+    ("prony-g-negative", lambda: rt.MasterCurve.from_prony(0, [-1.0], [1.0], t_ref=0), D, "g_i"),
+    ("prony-tau-zero", lambda: rt.MasterCurve.from_prony(0, [1.0], [0.0], t_ref=0), D, "tau_i"),
+    ("prony-g_inf-neg", lambda: rt.MasterCurve.from_prony(-1, [1.0], [1.0], t_ref=0), P, "g_inf"),
+    ("prony-lengths", lambda: rt.MasterCurve.from_prony(0, [1, 2], [1.0], t_ref=0), D, "tau_i"),
+]
+
+
+@pytest.mark.parametrize(("call", "kind", "match"), [b[1:] for b in BAD], ids=[b[0] for b in BAD])
+def test_bad_construction_is_refused_naming_the_argument(call: Any, kind: Any, match: str) -> None:
+    with pytest.raises(kind, match=match):
+        call()
+
+
+_CURVE = rt.MasterCurve.from_prony(
+    1e6, [1e8, 1e7], [1e-6, 1e-3], t_ref=20.0, shift=rt.WLF(17.44, 51.6, 20.0)
+)
+
+
+@pytest.mark.parametrize(
+    ("omega", "T", "match"),
+    [
+        (-1.0, 20.0, "omega"),
+        (0.0, 20.0, "omega"),
+        ([1.0, np.nan], 20.0, "omega"),
+        (1.0, [20.0, np.inf], r"\bT\b"),
+        (1.0, 20.0 - 51.6, "singularity"),
+        (1.0, -40.0, "singularity"),
+        (np.ones(3), np.ones(2), "broadcast"),
+        ("fast", 20.0, "omega"),
+    ],
+)
+def test_bad_points_are_refused_naming_the_argument(omega: Any, T: Any, match: str) -> None:
+    for method in ("storage", "loss", "modulus", "tan_delta", "loss_compliance", "evaluate"):
+        with pytest.raises(D, match=match):
+            getattr(_CURVE, method)(omega, T)
+
+
+def test_wlf_log_at_refuses_at_and_below_the_singularity() -> None:
+    w = rt.WLF(17.44, 51.5, -50.0)  # exact binary fractions: C2 + T − T_ref is exactly 0
+    with pytest.raises(D, match=r"T = -101.5 °C is at or below the WLF singularity.*index 1"):
+        w.log_at([0.0, -101.5])
+    with pytest.raises(D, match=r"singularity"):
+        w.log_at(-120.0)
+    assert np.isfinite(w.log_at(-101.25))
+
+
+def test_without_a_shift_only_t_ref_is_known() -> None:
+    c = rt.MasterCurve.from_prony(1e6, [1e7], [1e-3], t_ref=20.0)
+    assert np.isfinite(c.storage(1.0, 20.0))
+    with pytest.raises(D, match="no shift function"):
+        c.storage(1.0, 21.0)
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [
+        np.ones(4, np.float32),
+        np.ones(8)[::2],
+        [1.0, 2.0],
+        None,
+        np.ones((2, 2)),
+    ],
+    ids=["float32", "strided", "list", "none", "2d"],
+)
+def test_core_classes_refuse_arrays_they_cannot_borrow(bad: Any) -> None:
+    k = _core.MasterCurveKernel.prony(1e6, np.ones(2), np.ones(2), 0.0)
+    with pytest.raises((ValueError, TypeError)):
+        k.evaluate(bad, np.zeros(1), ["storage"], False)
+    with pytest.raises((ValueError, TypeError)):
+        _core.ShiftFunction.table(bad, np.zeros(4))
+    with pytest.raises((ValueError, TypeError)):
+        k.evaluate(np.ones(1), np.zeros(1), ["stiffness"], False)
