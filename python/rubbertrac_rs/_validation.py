@@ -59,26 +59,28 @@ def as_float_array(
 def as_profiles(name: str, z: Any) -> NDArray[np.float64]:
     """A profile (1-D) or a scan whose rows are profiles (2-D), NaN for dropouts.
 
-    Refuses empty arrays, ±inf (dropouts must be NaN) and all-NaN input.
+    Refuses empty arrays, ±inf (dropouts must be NaN), heights beyond ``MAX_ABS_HEIGHT`` and
+    all-NaN input. The common case costs two NaN-skipping reductions (``np.fmax``/``np.fmin``
+    ignore NaN) and no temporary array; the index of an offending value is looked up only to
+    word the error.
     """
     arr = as_float_array(name, z, ndim=(1, 2))
-    big = np.abs(arr) > MAX_ABS_HEIGHT
-    if big.any() and not np.isinf(arr).any():
-        i = np.unravel_index(int(np.argmax(big)), arr.shape)
+    flat = arr.reshape(-1)
+    hi, lo = float(np.fmax.reduce(flat)), float(np.fmin.reduce(flat))
+    if math.isnan(hi):
+        raise InvalidDataError(f"{name}: all {arr.size} heights are NaN (dropouts)")
+    if math.isinf(hi) or math.isinf(lo):
+        i = np.unravel_index(int(np.argmax(np.isinf(arr))), arr.shape)
+        raise InvalidDataError(
+            f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)}; "
+            "dropouts must be NaN, not infinite"
+        )
+    if max(hi, -lo) > MAX_ABS_HEIGHT:
+        i = np.unravel_index(int(np.argmax(np.abs(arr) > MAX_ABS_HEIGHT)), arr.shape)
         raise InvalidDataError(
             f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)} exceeds "
             f"{MAX_ABS_HEIGHT:g} in magnitude; heights are in metres (NaN for dropouts)"
         )
-    finite = np.isfinite(arr)
-    if not finite.all():
-        if np.isinf(arr).any():
-            i = np.unravel_index(int(np.argmax(np.isinf(arr))), arr.shape)
-            raise InvalidDataError(
-                f"{name}: value {arr[i]} at index {tuple(int(j) for j in i)}; "
-                "dropouts must be NaN, not infinite"
-            )
-        if not finite.any():
-            raise InvalidDataError(f"{name}: all {arr.size} heights are NaN (dropouts)")
     return arr
 
 

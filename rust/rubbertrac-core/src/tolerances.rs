@@ -202,3 +202,8 @@ pub const SHIFT_REF_TOL: f64 = 1e-9;
 /// twice, 4e-15 apart, with E′ 5 % apart). Such a pair is refused as a duplicate rather than
 /// interpolated as a step.
 pub const FREQUENCY_DUPLICATE_RTOL: f64 = 1e-9;
+
+/// Rows of [`crate::surface::hdc`] with |D| dropouts count their pairs exactly in O(n + |D|²)
+/// instead of by the mask's inverse FFT when |D|² ≤ this × L log2 L (e.g. 5 % dropouts in a
+/// 2048-point row: 10⁴ against 2.5·10⁴).
+pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;

@@ -37,7 +37,7 @@ use super::{finite_mean, smooth_length, Profiles};
 use crate::error::{Error, Result};
 use crate::fft::LongRealFft;
 use crate::parallel;
-use crate::tolerances::{HDC_DIRECT_WORK_FACTOR, LONG_FFT_MIN_LEN};
+use crate::tolerances::{HDC_DIRECT_WORK_FACTOR, HDC_SPARSE_COUNT_FACTOR, LONG_FFT_MIN_LEN};
 
 /// Elementwise loops over at least this many values run in parallel.
 const PAR_LEN: usize = 1 << 15;
@@ -281,6 +281,8 @@ trait RowSink {
     fn counts(&mut self, values: &[Complex<f64>], scale: f64);
     /// Counts of a row without dropouts: N_k = n − k.
     fn counts_full(&mut self, n: usize);
+    /// Exact counts of a row, `counts[k − 1]` at lag k.
+    fn counts_exact(&mut self, counts: &[f64]);
 }
 
 /// Accumulates the rows of a scan (index = lag − 1).
@@ -298,6 +300,9 @@ impl RowSink for Accumulate {
     }
     fn counts_full(&mut self, n: usize) {
         self.counts.iter_mut().enumerate().for_each(|(j, c)| *c += n.saturating_sub(j + 1) as f64);
+    }
+    fn counts_exact(&mut self, counts: &[f64]) {
+        self.counts.iter_mut().zip(counts).for_each(|(c, v)| *c += v);
     }
 }
 
@@ -318,6 +323,46 @@ impl RowSink for Collect {
     fn counts_full(&mut self, n: usize) {
         self.counts = (1..=self.sums.len()).map(|k| n.saturating_sub(k) as f64).collect();
     }
+    fn counts_exact(&mut self, counts: &[f64]) {
+        self.counts = counts.to_vec();
+    }
+}
+
+/// Pair counts N_k (k = 1..=k_top) of a row of `n` samples whose dropouts sit at the sorted
+/// indices `drops`, exactly and without an FFT:
+///
+/// ```text
+/// N_k = (n − k) − #{d < n − k} − #{d ≥ k} + #{(d, d′) : d′ − d = k}
+/// ```
+///
+/// (all pairs, minus those starting or ending on a dropout, plus those doing both). Costs
+/// O(n + |D|²): cheaper than the mask's inverse FFT when dropouts are few.
+fn sparse_counts(n: usize, k_top: usize, drops: &[usize]) -> Vec<f64> {
+    let mut before = vec![0u32; n + 1]; // before[j] = #{d < j}
+    for &d in drops {
+        before[d + 1] += 1;
+    }
+    for j in 1..=n {
+        before[j] += before[j - 1];
+    }
+    let mut both = vec![0u32; k_top + 1];
+    for (a, &d) in drops.iter().enumerate() {
+        for &e in &drops[a + 1..] {
+            let k = e - d;
+            if k > k_top {
+                break;
+            }
+            both[k] += 1;
+        }
+    }
+    let total = drops.len() as i64;
+    (1..=k_top)
+        .map(|k| {
+            let starts = i64::from(before[n - k]);
+            let ends = total - i64::from(before[k]);
+            ((n - k) as i64 - starts - ends + i64::from(both[k])) as f64
+        })
+        .collect()
 }
 
 /// `f` of the real parts, in parallel.
@@ -393,14 +438,22 @@ fn row_fft(row: &[f64], k_max: usize, ws: &mut Workspace, sink: &mut impl RowSin
     });
     ws.spec_a = a;
     ws.spec_b = b;
-    // 4. Inverse transforms (of real, even spectra).
+    // 4. Inverse transforms (of real, even spectra); few dropouts are counted exactly instead.
     inverse_even(ws, false);
     sink.sums(&ws.spec_a[1..=k_top], scale);
     if release {
         ws.spec_a = Vec::new();
     }
-    inverse_even(ws, true);
-    sink.counts(&ws.spec_b[1..=k_top], scale);
+    let n_drops = (n - n_finite) as f64;
+    let l = ws.len() as f64;
+    if n_drops * n_drops <= HDC_SPARSE_COUNT_FACTOR * l * l.log2() {
+        let drops: Vec<usize> =
+            row.iter().enumerate().filter(|(_, v)| !v.is_finite()).map(|(i, _)| i).collect();
+        sink.counts_exact(&sparse_counts(n, k_top, &drops));
+    } else {
+        inverse_even(ws, true);
+        sink.counts(&ws.spec_b[1..=k_top], scale);
+    }
 }
 
 /// Pair sums and counts of one long profile at lags 1..=k_max by the parallel real FFT of

@@ -121,3 +121,16 @@ fn bad_input_is_an_error() {
     assert!(Profiles::single("z", &[1.0, f64::INFINITY]).is_err());
     assert!(Profiles::new("z", &z, 2, 2).is_err());
 }
+
+#[test]
+fn sparse_counts_equal_brute_force_pair_counts() {
+    for (n, step) in [(2usize, 1usize), (10, 3), (97, 7), (200, 2), (64, 1)] {
+        let drops: Vec<usize> = (0..n).filter(|i| (i * 7919) % (step + 3) == 0).collect();
+        let k_top = n - 1;
+        let got = sparse_counts(n, k_top, &drops);
+        for k in 1..=k_top {
+            let want = (0..n - k).filter(|&i| !drops.contains(&i) && !drops.contains(&(i + k))).count();
+            assert_eq!(got[k - 1], want as f64, "n={n} k={k}");
+        }
+    }
+}
