@@ -137,7 +137,9 @@ def main() -> None:
     for label, shape in (("profile", (n1,)), ("scan", (side, side))):
         z = profile(shape, 0.05)
         t_ours, h = best(lambda z=z: rt.height_difference_correlation(z, DX), repeat)
-        t_ref, (cz, _) = best(lambda z=z: cz_numpy_fft(z), 1 if not args.quick else repeat)
+        # the 10⁷-point NumPy reference takes seconds: one run; the scan gets the same repeats
+        ref_repeat = 1 if (z.ndim == 1 and not args.quick) else repeat
+        t_ref, (cz, _) = best(lambda z=z: cz_numpy_fft(z), ref_repeat)
         report(
             f"C_z all lags, {label} {'x'.join(map(str, shape))}, 5% NaN",
             t_ours,
