@@ -207,3 +207,7 @@ pub const FREQUENCY_DUPLICATE_RTOL: f64 = 1e-9;
 /// instead of by the mask's inverse FFT when |D|² ≤ this × L log2 L (e.g. 5 % dropouts in a
 /// 2048-point row: 10⁴ against 2.5·10⁴).
 pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;
+
+/// Above this ωτ a Maxwell term of [`crate::material`]'s Prony series is taken as (g, g/(ωτ)):
+/// (ωτ)² would overflow near 1.3e154, and 1/(1 + (ωτ)²) is below 1e-200 long before.
+pub const PRONY_LARGE_X: f64 = 1e100;

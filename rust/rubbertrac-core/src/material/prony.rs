@@ -11,6 +11,7 @@
 //! x = ωτ, exact in the limits x → 0 and x → ∞ (no ∞/∞).
 
 use crate::error::{Error, Result};
+use crate::tolerances::PRONY_LARGE_X;
 
 /// A generalised Maxwell model: G∞ ≥ 0 and terms (g_i ≥ 0, τ_i > 0).
 #[derive(Debug, Clone, PartialEq)]
@@ -68,11 +69,18 @@ impl Prony {
     pub fn eval(&self, omega: f64) -> (f64, f64) {
         let mut gp = self.g_inf;
         let mut gpp = 0.0;
+        // One division per term: with d = 1/(1 + x²), each Maxwell term is g x² d and g x d.
+        // Beyond PRONY_LARGE_X, x² would overflow: the terms are then g and g/x to rounding.
         for (&g, &tau) in self.g.iter().zip(&self.tau) {
             let x = omega * tau;
-            let r = 1.0 / x;
-            gp += g / (1.0 + r * r);
-            gpp += g / (x + r);
+            if x < PRONY_LARGE_X {
+                let d = 1.0 / (1.0 + x * x);
+                gp += g * (x * x * d);
+                gpp += g * (x * d);
+            } else {
+                gp += g;
+                gpp += g / x;
+            }
         }
         (gp, gpp)
     }
