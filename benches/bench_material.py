@@ -15,12 +15,10 @@ from __future__ import annotations
 import argparse
 import os
 import platform
-import time
-from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 import rubbertrac_rs as rt
+from _timing import best
 
 C1, C2, T_REF = 8.86, 101.6, 20.0
 TAU = np.logspace(-10, -0.5, 20)
@@ -39,15 +37,6 @@ def numpy_modulus_and_loss(omega: np.ndarray, T: np.ndarray) -> tuple[np.ndarray
         g1 += g * x * x / d
         g2 += g * x / d
     return np.hypot(g1, g2), g2
-
-
-def best(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    times, out = [], None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return min(times), out
 
 
 def main() -> None:

@@ -17,8 +17,6 @@ import os
 import platform
 import subprocess
 import sys
-import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
 import rubbertrac_rs as rt  # noqa: E402
+from _timing import best  # noqa: E402
 from reference import cz_numpy_fft, periodogram_numpy  # noqa: E402
 
 DX = 2.0e-5
@@ -41,15 +40,6 @@ def profile(shape: tuple[int, ...], dropouts: float, seed: int = 0) -> np.ndarra
         z[rng.random(shape) < dropouts] = np.nan
         z[..., 0] = z[..., -1] = 0.0  # a periodogram cannot bridge a gap at either end
     return z
-
-
-def best(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    times, out = [], None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return min(times), out
 
 
 def rel_diff(a: np.ndarray, b: np.ndarray) -> float:
