@@ -172,6 +172,29 @@ impl MasterCurve {
         self.shift.as_ref().map_or(0.0, |s| s.log_at_unchecked(t))
     }
 
+    /// log10 a_T(T) for T in °C, checked: an error names `name` when T is outside the shift
+    /// function's domain (or T ≠ T_ref without a shift function). For kernels that evaluate
+    /// many frequencies at one temperature: shift once, then call [`MasterCurve::moduli_reduced`].
+    pub fn log_shift(&self, name: &'static str, t: f64) -> Result<f64> {
+        self.check_temperature(t).map_err(|e| match e {
+            Error::InvalidData { reason, .. } => Error::data(name, reason),
+            Error::InvalidParameter { value, expected, .. } => {
+                Error::InvalidParameter { name, value, expected }
+            }
+            other => other,
+        })?;
+        Ok(self.log_at(t))
+    }
+
+    /// (G′, G″) in Pa at ω (rad/s, finite and > 0) and log10 a_T = `log_at` (from
+    /// [`MasterCurve::log_shift`]), and whether the reduced frequency ω a_T lay outside a table.
+    /// Unchecked: a table without extrapolation still returns its end-slope continuation here,
+    /// with the flag set; the caller must refuse or report flagged points.
+    #[inline]
+    pub fn moduli_reduced(&self, omega: f64, log_at: f64) -> (f64, f64, bool) {
+        self.point(omega, log_at)
+    }
+
     /// (G′, G″, outside the table) at ω (rad/s) and log10 a_T.
     #[inline]
     fn point(&self, omega: f64, log_at: f64) -> (f64, f64, bool) {
