@@ -433,8 +433,12 @@ def test_without_a_shift_only_t_ref_is_known() -> None:
 def test_core_classes_refuse_arrays_they_cannot_borrow(bad: Any) -> None:
     k = _core.MasterCurveKernel.prony(1e6, np.ones(2), np.ones(2), 0.0)
     with pytest.raises((ValueError, TypeError)):
-        k.evaluate(bad, np.zeros(1), ["storage"], False)
+        k.evaluate_into(bad, np.zeros(1), ["storage"], [np.empty(1)], np.empty(1, bool))
     with pytest.raises((ValueError, TypeError)):
         _core.ShiftFunction.table(bad, np.zeros(4))
     with pytest.raises((ValueError, TypeError)):
-        k.evaluate(np.ones(1), np.zeros(1), ["stiffness"], False)
+        k.evaluate_into(np.ones(1), np.zeros(1), ["stiffness"], [np.empty(1)], np.empty(1, bool))
+    with pytest.raises(ValueError, match="out"):
+        k.evaluate_into(np.ones(3), np.zeros(1), ["storage"], [np.empty(2)], np.empty(3, bool))
+    with pytest.raises(ValueError, match="out"):
+        k.evaluate_into(np.ones(3), np.zeros(1), ["storage"], [], np.empty(3, bool))

@@ -136,11 +136,12 @@ class MasterCurveKernel:
     # (one array per quantity of "storage" | "loss" | "modulus" | "tan_delta" |
     # "loss_compliance", extrapolated flags if flags else None); omega and temperature of the
     # common length or length 1
-    def evaluate(
+    def evaluate_into(
         self,
         omega: NDArray[np.float64],
         temperature: NDArray[np.float64],
         quantities: list[str],
-        flags: bool,
-    ) -> tuple[list[NDArray[np.float64]], NDArray[np.bool_] | None]: ...
+        out: list[NDArray[np.float64]],
+        outside: NDArray[np.bool_],
+    ) -> None: ...
     def omega_range(self) -> tuple[float, float] | None: ...

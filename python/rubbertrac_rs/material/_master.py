@@ -244,11 +244,12 @@ class MasterCurve:
             ) from None
         if int(np.prod(shape)) == 0:
             return [np.empty(shape) for _ in quantities], np.zeros(shape, bool)
-        values, ext = self._kernel.evaluate(
-            _flat(w, shape), _flat(t, shape), list(quantities), flags
-        )
-        out = [v.reshape(shape) for v in values]
-        return out, None if ext is None else ext.reshape(shape)
+        # Outputs from numpy.empty: the kernel writes every element (no zeroing pass).
+        n = int(np.prod(shape))
+        out = [np.empty(n) for _ in quantities]
+        ext = np.empty(n, dtype=bool)
+        self._kernel.evaluate_into(_flat(w, shape), _flat(t, shape), list(quantities), out, ext)
+        return [v.reshape(shape) for v in out], ext.reshape(shape) if flags else None
 
     def _one(self, quantity: str, omega: ArrayLike, T: ArrayLike) -> Any:
         (v,), _ = self._eval(omega, T, (quantity,), False)

@@ -84,3 +84,16 @@ pub fn num_threads() -> usize {
 pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     pool().install(f)
 }
+
+/// The first index of `data` whose element fails `ok`, scanned in parallel in chunks of
+/// [`crate::tolerances::SCAN_PAR_CHUNK`] (a per-element `position_first` costs rayon's
+/// splitting and short-circuit bookkeeping per element: 5–10× the test itself for a cheap
+/// predicate). Call inside [`install`].
+pub fn first_failing<T: Sync>(data: &[T], ok: impl Fn(&T) -> bool + Sync) -> Option<usize> {
+    use rayon::prelude::*;
+    let ch = crate::tolerances::SCAN_PAR_CHUNK;
+    // `fold` with `&`, not `all`: no early exit inside a chunk, so the test vectorises.
+    let c = data.par_chunks(ch).position_first(|c| !c.iter().fold(true, |acc, x| acc & ok(x)))?;
+    let start = c * ch;
+    data[start..].iter().position(|x| !ok(x)).map(|j| start + j)
+}

@@ -211,3 +211,19 @@ pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;
 /// Above this ωτ a Maxwell term of [`crate::material`]'s Prony series is taken as (g, g/(ωτ)):
 /// (ωτ)² would overflow near 1.3e154, and 1/(1 + (ωτ)²) is below 1e-200 long before.
 pub const PRONY_LARGE_X: f64 = 1e100;
+
+/// [`crate::material::Prony::eval_block`] evaluates a block branch-free while every ωτ is below
+/// this: x² ≤ 1e300 and 1/(1 + x²) ≥ 1e-300 stay normal, so both term forms g x²/(1 + x²) and
+/// g x/(1 + x²) are accurate. Beyond it the block takes the exact scalar path.
+pub const PRONY_BLOCK_CLAMP: f64 = 1e150;
+
+/// |G*| and J″ of [`crate::material`] use √(G′² + G″²) and G″/(G′² + G″²) directly while the sum
+/// of squares lies in [MODULUS_SQUARES_MIN, MODULUS_SQUARES_MAX) (both normal, no overflow:
+/// moduli from 1e-150 to 1e150 Pa), and the scaled `hypot` forms outside.
+pub const MODULUS_SQUARES_MIN: f64 = 1e-300;
+
+/// Upper end of the direct range of [`MODULUS_SQUARES_MIN`].
+pub const MODULUS_SQUARES_MAX: f64 = 1e300;
+
+/// Elements per work item of [`crate::parallel::first_failing`] (input validation scans).
+pub const SCAN_PAR_CHUNK: usize = 16384;

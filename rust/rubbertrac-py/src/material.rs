@@ -3,16 +3,14 @@
 //! Two frozen classes hold the validated core objects, so that a curve's PCHIP slopes are
 //! computed once and every evaluation goes straight to the parallel kernel with the GIL released.
 
-use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadwriteArray1};
 use pyo3::prelude::*;
 use rubbertrac_core::material::{MasterCurve, Prony, Quantity, Shift, Source, TableCurve};
 
 use crate::arrays::slice1;
-use crate::errors::to_py;
+use crate::errors::{to_py, InvalidDataError};
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
-/// (values per quantity, extrapolated flags if asked for).
-type Evaluated<'py> = (Vec<Array<'py, f64>>, Option<Array<'py, bool>>);
 
 /// A validated shift function log10 a_T(T) (WLF, Arrhenius or a PCHIP table); T in °C.
 #[pyclass(frozen, module = "rubbertrac_rs._core")]
@@ -114,23 +112,33 @@ impl MasterCurveKernel {
         curve(Source::Table(t), t_ref, shift)
     }
 
-    /// (values per quantity, extrapolated flags or None) at broadcast (ω, T): each of `omega`
-    /// (rad/s) and `temperature` (°C) has the common length or length 1.
-    fn evaluate<'py>(
+    /// Fills `out[k]` with `quantities[k]` and `outside` with the extrapolation flags at
+    /// broadcast (ω, T): each of `omega` (rad/s) and `temperature` (°C) has the common length
+    /// or length 1; the outputs (C-contiguous, typically `numpy.empty`) have the common length.
+    fn evaluate_into<'py>(
         &self,
         py: Python<'py>,
         omega: PyReadonlyArray1<'py, f64>,
         temperature: PyReadonlyArray1<'py, f64>,
         quantities: Vec<String>,
-        flags: bool,
-    ) -> PyResult<Evaluated<'py>> {
+        mut out: Vec<PyReadwriteArray1<'py, f64>>,
+        mut outside: PyReadwriteArray1<'py, bool>,
+    ) -> PyResult<()> {
         let (w, t) = (slice1("omega", &omega)?, slice1("T", &temperature)?);
         let q =
             quantities.iter().map(|s| Quantity::parse(s)).collect::<Result<Vec<_>, _>>().map_err(to_py)?;
+        let mut outs = out
+            .iter_mut()
+            .map(|a| {
+                a.as_slice_mut()
+                    .map_err(|_| InvalidDataError::new_err("out: arrays must be C-contiguous float64"))
+            })
+            .collect::<PyResult<Vec<&mut [f64]>>>()?;
+        let flags = outside
+            .as_slice_mut()
+            .map_err(|_| InvalidDataError::new_err("outside: array must be C-contiguous bool"))?;
         let c = &self.inner;
-        let e = py.detach(|| c.evaluate(w, t, &q, flags)).map_err(to_py)?;
-        let values = e.values.into_iter().map(|v| v.into_pyarray(py)).collect();
-        Ok((values, flags.then(|| e.extrapolated.into_pyarray(py))))
+        py.detach(|| c.evaluate_into(w, t, &q, &mut outs, flags)).map_err(to_py)
     }
 
     /// The (ω_min, ω_max) of a table curve in rad/s, or None for a Prony series.

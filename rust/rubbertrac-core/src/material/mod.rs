@@ -19,8 +19,8 @@ pub mod table;
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::tolerances::{MATERIAL_PAR_CHUNK, SHIFT_REF_TOL};
-pub use prony::Prony;
+use crate::tolerances::{MATERIAL_PAR_CHUNK, MODULUS_SQUARES_MAX, MODULUS_SQUARES_MIN, SHIFT_REF_TOL};
+pub use prony::{Prony, PRONY_BLOCK};
 pub use shift::Shift;
 pub use table::{Pchip, TableCurve};
 
@@ -74,14 +74,63 @@ impl Quantity {
         match self {
             Quantity::Storage => gp,
             Quantity::Loss => gpp,
-            Quantity::Modulus => gp.hypot(gpp),
+            Quantity::Modulus => modulus(gp, gpp),
             Quantity::TanDelta => gpp / gp,
-            Quantity::LossCompliance => {
-                // G″/|G*|² as (G″/|G*|)/|G*|: no overflow of the squares.
-                let m = gp.hypot(gpp);
-                (gpp / m) / m
-            }
+            Quantity::LossCompliance => loss_compliance(gp, gpp),
         }
+    }
+
+    /// The quantity at every (G′_j, G″_j) into `out`, the choice made once for the run.
+    fn fill(self, gp: &[f64], gpp: &[f64], out: &mut [f64]) {
+        let pairs = gp.iter().zip(gpp).zip(out.iter_mut());
+        match self {
+            Quantity::Storage => pairs.for_each(|((&a, _), o)| *o = a),
+            Quantity::Loss => pairs.for_each(|((_, &b), o)| *o = b),
+            Quantity::Modulus => pairs.for_each(|((&a, &b), o)| *o = modulus(a, b)),
+            Quantity::TanDelta => pairs.for_each(|((&a, &b), o)| *o = b / a),
+            Quantity::LossCompliance => pairs.for_each(|((&a, &b), o)| *o = loss_compliance(a, b)),
+        }
+    }
+}
+
+/// |G*| = √(G′² + G″²): the plain square root where the sum of squares is a normal number far
+/// from overflow (every physical modulus), `hypot` otherwise (3–5× slower, exact scaling).
+#[inline]
+fn modulus(gp: f64, gpp: f64) -> f64 {
+    let s = gp * gp + gpp * gpp;
+    if (MODULUS_SQUARES_MIN..MODULUS_SQUARES_MAX).contains(&s) {
+        s.sqrt()
+    } else {
+        gp.hypot(gpp)
+    }
+}
+
+/// J″ = G″/|G*|² (Eq. 6), with the same split as [`modulus`]: (G″/|G*|)/|G*| near the limits,
+/// so that the squares neither overflow nor underflow.
+#[inline]
+fn loss_compliance(gp: f64, gpp: f64) -> f64 {
+    let s = gp * gp + gpp * gpp;
+    if (MODULUS_SQUARES_MIN..MODULUS_SQUARES_MAX).contains(&s) {
+        gpp / s
+    } else {
+        let m = gp.hypot(gpp);
+        (gpp / m) / m
+    }
+}
+
+/// ω a_T with a_T = 10^`log_at`: the product, one exp per point, where a_T itself is finite
+/// and non-zero; in the log domain where a_T alone would overflow or underflow but the
+/// product may not.
+#[inline]
+fn reduced_frequency(omega: f64, log_at: f64) -> f64 {
+    if log_at == 0.0 {
+        return omega;
+    }
+    let a = (log_at * std::f64::consts::LN_10).exp();
+    if a.is_normal() && a.is_finite() {
+        omega * a
+    } else {
+        (omega.ln() + log_at * std::f64::consts::LN_10).exp()
     }
 }
 
@@ -168,8 +217,26 @@ impl MasterCurve {
         }
     }
 
+    /// Whether T (°C) is admissible: [`MasterCurve::check_temperature`] without the message.
+    #[inline]
+    fn admits(&self, t: f64) -> bool {
+        match &self.shift {
+            Some(s) => s.admits(t),
+            None => t == self.t_ref,
+        }
+    }
+
     fn log_at(&self, t: f64) -> f64 {
         self.shift.as_ref().map_or(0.0, |s| s.log_at_unchecked(t))
+    }
+
+    /// [`MasterCurve::log_at`] of every `t` into `out`.
+    #[inline]
+    fn log_at_into(&self, t: &[f64], out: &mut [f64]) {
+        match &self.shift {
+            Some(s) => s.log_at_into(t, out),
+            None => out.fill(0.0),
+        }
     }
 
     /// log10 a_T(T) for T in °C, checked: an error names `name` when T is outside the shift
@@ -200,13 +267,41 @@ impl MasterCurve {
     fn point(&self, omega: f64, log_at: f64) -> (f64, f64, bool) {
         match &self.source {
             Source::Prony(p) => {
-                // ω a_T in the log domain: a_T alone may overflow where the product does not.
-                let w =
-                    if log_at == 0.0 { omega } else { (omega.ln() + log_at * std::f64::consts::LN_10).exp() };
-                let (a, b) = p.eval(w);
+                let (a, b) = p.eval(reduced_frequency(omega, log_at));
                 (a, b, false)
             }
             Source::Table(t) => t.eval_log(omega.log10() + log_at),
+        }
+    }
+
+    /// (G′, G″) at the first `m` of [`PRONY_BLOCK`] points (ω_j, log10 a_T,j), setting
+    /// `outside[j]` where a table was left (a Prony series never writes it): a Prony series
+    /// through its vectorised block kernel.
+    #[inline]
+    fn block(
+        &self,
+        omega: &[f64; PRONY_BLOCK],
+        log_at: &[f64; PRONY_BLOCK],
+        m: usize,
+        outside: &mut [bool],
+    ) -> ([f64; PRONY_BLOCK], [f64; PRONY_BLOCK]) {
+        match &self.source {
+            Source::Prony(p) => {
+                let mut w = [0.0; PRONY_BLOCK];
+                for j in 0..m {
+                    w[j] = reduced_frequency(omega[j], log_at[j]);
+                }
+                p.eval_block(&w)
+            }
+            Source::Table(_) => {
+                let (mut gp, mut gpp) = ([0.0; PRONY_BLOCK], [0.0; PRONY_BLOCK]);
+                for j in 0..m {
+                    let out;
+                    (gp[j], gpp[j], out) = self.point(omega[j], log_at[j]);
+                    outside[j] = out;
+                }
+                (gp, gpp)
+            }
         }
     }
 
@@ -214,7 +309,8 @@ impl MasterCurve {
     /// `temperature` has the broadcast length n or length 1 (a scalar for every point). Every ω
     /// must be finite and > 0 and every T admissible for the shift, checked before any work;
     /// for a table without extrapolation, a reduced frequency ω a_T outside the table is
-    /// refused. `flags` asks for [`Evaluation::extrapolated`].
+    /// refused. `flags` asks for [`Evaluation::extrapolated`]. Allocates the outputs and calls
+    /// [`MasterCurve::evaluate_into`].
     pub fn evaluate(
         &self,
         omega: &[f64],
@@ -223,44 +319,84 @@ impl MasterCurve {
         flags: bool,
     ) -> Result<Evaluation> {
         let n = broadcast_len(omega.len(), temperature.len())?;
+        let mut values: Vec<Vec<f64>> = quantities.iter().map(|_| vec![0.0; n]).collect();
+        let mut outside = vec![false; n];
+        let mut outs: Vec<&mut [f64]> = values.iter_mut().map(|v| v.as_mut_slice()).collect();
+        self.evaluate_into(omega, temperature, quantities, &mut outs, &mut outside)?;
+        Ok(Evaluation { values, extrapolated: if flags { outside } else { Vec::new() } })
+    }
+
+    /// [`MasterCurve::evaluate`] into caller-provided buffers (so that a caller that owns
+    /// uninitialised memory, such as NumPy's `empty`, pays no zeroing): `outs[k]` receives
+    /// `quantities[k]`, `outside` the extrapolation flags; each of the broadcast length.
+    /// On an error the buffers' contents are unspecified.
+    pub fn evaluate_into(
+        &self,
+        omega: &[f64],
+        temperature: &[f64],
+        quantities: &[Quantity],
+        outs: &mut [&mut [f64]],
+        outside: &mut [bool],
+    ) -> Result<()> {
+        let n = broadcast_len(omega.len(), temperature.len())?;
+        if outs.len() != quantities.len() || outs.iter().any(|o| o.len() != n) || outside.len() != n {
+            return Err(Error::data(
+                "out",
+                format!(
+                    "{} output buffers for {} quantities, each must hold {n} points",
+                    outs.len(),
+                    quantities.len()
+                ),
+            ));
+        }
         crate::parallel::install(|| {
-            if let Some(i) = omega.par_iter().position_first(|w| !(w.is_finite() && *w > 0.0)) {
+            if let Some(i) = crate::parallel::first_failing(omega, |w| w.is_finite() && *w > 0.0) {
                 return Err(Error::data(
                     "omega",
                     format!("value {} at index {i}; must be finite and > 0 (rad/s)", omega[i]),
                 ));
             }
-            if let Some(i) = temperature.par_iter().position_first(|&t| self.check_temperature(t).is_err()) {
+            if let Some(i) = crate::parallel::first_failing(temperature, |&t| self.admits(t)) {
                 self.check_temperature(temperature[i]).map_err(|e| shift::at_index(e, i))?;
             }
             let scalar_t = (temperature.len() == 1).then(|| self.log_at(temperature[0]));
-            let mut values: Vec<Vec<f64>> = quantities.iter().map(|_| vec![0.0; n]).collect();
-            let mut outside = vec![false; n];
             {
                 // Chunks of every output, walked together.
                 let mut out_chunks: Vec<_> =
-                    values.iter_mut().map(|v| v.chunks_mut(MATERIAL_PAR_CHUNK)).collect();
+                    outs.iter_mut().map(|v| v.chunks_mut(MATERIAL_PAR_CHUNK)).collect();
                 let mut jobs = Vec::with_capacity(n.div_ceil(MATERIAL_PAR_CHUNK));
                 for (c, flag_chunk) in outside.chunks_mut(MATERIAL_PAR_CHUNK).enumerate() {
                     let outs: Vec<&mut [f64]> = out_chunks.iter_mut().filter_map(|it| it.next()).collect();
                     jobs.push((c * MATERIAL_PAR_CHUNK, flag_chunk, outs));
                 }
                 jobs.into_par_iter().for_each(|(start, flag_chunk, mut outs)| {
-                    for (j, flag) in flag_chunk.iter_mut().enumerate() {
-                        let i = start + j;
-                        let w = omega[if omega.len() == 1 { 0 } else { i }];
-                        let la = scalar_t.unwrap_or_else(|| self.log_at(temperature[i]));
-                        let (gp, gpp, out) = self.point(w, la);
-                        *flag = out;
+                    // A Prony series never sets a flag: clear the chunk once.
+                    flag_chunk.fill(false);
+                    // Blocks of PRONY_BLOCK points: operands gathered (broadcast, shifted),
+                    // moduli by the block kernel, then each quantity over the block.
+                    let (mut w, mut la) = ([0.0; PRONY_BLOCK], [0.0; PRONY_BLOCK]);
+                    for (b, flags) in flag_chunk.chunks_mut(PRONY_BLOCK).enumerate() {
+                        let (j0, m) = (b * PRONY_BLOCK, flags.len());
+                        let i0 = start + j0;
+                        if omega.len() == 1 {
+                            w = [omega[0]; PRONY_BLOCK];
+                        } else {
+                            w[..m].copy_from_slice(&omega[i0..i0 + m]);
+                        }
+                        match scalar_t {
+                            Some(l) => la = [l; PRONY_BLOCK],
+                            None => self.log_at_into(&temperature[i0..i0 + m], &mut la[..m]),
+                        }
+                        let (gp, gpp) = self.block(&w, &la, m, flags);
                         for (q, o) in quantities.iter().zip(outs.iter_mut()) {
-                            o[j] = q.from_moduli(gp, gpp);
+                            q.fill(&gp[..m], &gpp[..m], &mut o[j0..j0 + m]);
                         }
                     }
                 });
             }
             if let Source::Table(t) = &self.source {
                 if !t.extrapolate() {
-                    if let Some(i) = outside.par_iter().position_first(|&f| f) {
+                    if let Some(i) = crate::parallel::first_failing(outside, |&f| !f) {
                         let w = omega[if omega.len() == 1 { 0 } else { i }];
                         let tt = temperature[if temperature.len() == 1 { 0 } else { i }];
                         let (lo, hi) = t.omega_range();
@@ -277,7 +413,7 @@ impl MasterCurve {
                     }
                 }
             }
-            Ok(Evaluation { values, extrapolated: if flags { outside } else { Vec::new() } })
+            Ok(())
         })
     }
 }

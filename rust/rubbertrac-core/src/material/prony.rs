@@ -11,7 +11,7 @@
 //! x = ωτ, exact in the limits x → 0 and x → ∞ (no ∞/∞).
 
 use crate::error::{Error, Result};
-use crate::tolerances::PRONY_LARGE_X;
+use crate::tolerances::{PRONY_BLOCK_CLAMP, PRONY_LARGE_X};
 
 /// A generalised Maxwell model: G∞ ≥ 0 and terms (g_i ≥ 0, τ_i > 0).
 #[derive(Debug, Clone, PartialEq)]
@@ -19,6 +19,8 @@ pub struct Prony {
     g_inf: f64,
     g: Vec<f64>,
     tau: Vec<f64>,
+    /// The longest τ_i (0 without terms): bounds ωτ over a block.
+    tau_max: f64,
 }
 
 impl Prony {
@@ -47,7 +49,8 @@ impl Prony {
         if g_inf == 0.0 && g.iter().all(|&v| v == 0.0) {
             return Err(Error::data("g_i", "every modulus (g_inf and all g_i) is 0: no material"));
         }
-        Ok(Prony { g_inf, g: g.to_vec(), tau: tau.to_vec() })
+        let tau_max = tau.iter().fold(0.0f64, |m, &t| m.max(t));
+        Ok(Prony { g_inf, g: g.to_vec(), tau: tau.to_vec(), tau_max })
     }
 
     /// G∞ (Pa).
@@ -84,6 +87,58 @@ impl Prony {
         }
         (gp, gpp)
     }
+}
+
+/// Points evaluated together by [`Prony::eval_block`]: G′ and G″ of the block stay in vector
+/// registers while the terms stream past (two AVX-512 or four AVX2 registers each).
+pub const PRONY_BLOCK: usize = 16;
+
+impl Prony {
+    /// (G′, G″) in Pa at [`PRONY_BLOCK`] reduced frequencies `omega` (rad/s, ≥ 0, +∞
+    /// allowed; pad a partial block with zeros): the same values as [`Prony::eval`] to
+    /// rounding.
+    ///
+    /// Terms outer, points inner, and no branch in the inner loop, so that the compiler
+    /// vectorises it over the points: while every ωτ of the block is below
+    /// [`PRONY_BLOCK_CLAMP`] both forms of a term are finite and accurate; a block reaching
+    /// beyond it (where g/(ωτ) would be lost) goes through the exact scalar path instead.
+    #[inline]
+    pub fn eval_block(&self, omega: &[f64; PRONY_BLOCK]) -> ([f64; PRONY_BLOCK], [f64; PRONY_BLOCK]) {
+        let w_max = omega.iter().fold(0.0f64, |m, &w| m.max(w));
+        let x_max = w_max * self.tau_max; // NaN for ω = ∞ without terms: scalar path too
+        if x_max.is_nan() || x_max >= PRONY_BLOCK_CLAMP {
+            let (mut gp, mut gpp) = ([0.0; PRONY_BLOCK], [0.0; PRONY_BLOCK]);
+            for (j, &w) in omega.iter().enumerate() {
+                (gp[j], gpp[j]) = self.eval(w);
+            }
+            return (gp, gpp);
+        }
+        prony_block(self.g_inf, &self.g, &self.tau, omega)
+    }
+}
+
+/// The vectorised body of [`Prony::eval_block`], compiled for the baseline target and, chosen
+/// at run time, for AVX2+FMA and AVX-512 (the `multiversion` crate does the CPU detection and
+/// dispatch; a wheel built for baseline x86-64 would otherwise run 2-wide SSE2 only).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+fn prony_block(
+    g_inf: f64,
+    g: &[f64],
+    tau: &[f64],
+    w: &[f64; PRONY_BLOCK],
+) -> ([f64; PRONY_BLOCK], [f64; PRONY_BLOCK]) {
+    let mut gp = [g_inf; PRONY_BLOCK];
+    let mut gpp = [0.0; PRONY_BLOCK];
+    for (&gi, &ti) in g.iter().zip(tau) {
+        for j in 0..PRONY_BLOCK {
+            // ωτ < PRONY_BLOCK_CLAMP here (checked by the caller): x² ≤ 1e300 is finite.
+            let x = w[j] * ti;
+            let d = 1.0 / (1.0 + x * x);
+            gp[j] += gi * (x * x * d);
+            gpp[j] += gi * (x * d);
+        }
+    }
+    (gp, gpp)
 }
 
 #[cfg(test)]

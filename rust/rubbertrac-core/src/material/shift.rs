@@ -133,6 +133,18 @@ impl Shift {
         Ok(())
     }
 
+    /// Whether [`Shift::check`] passes at T (°C), without building its error.
+    #[inline]
+    pub fn admits(&self, t: f64) -> bool {
+        t.is_finite()
+            && t > -ZERO_CELSIUS_IN_KELVIN
+            && match self {
+                Shift::Wlf { c2, t_ref, .. } => c2 + (t - t_ref) > 0.0,
+                Shift::Arrhenius { .. } => true,
+                Shift::Table(p) => p.contains(t),
+            }
+    }
+
     /// log10 a_T(T) for a T that passed [`Shift::check`].
     pub fn log_at_unchecked(&self, t: f64) -> f64 {
         match self {
@@ -149,6 +161,25 @@ impl Shift {
         }
     }
 
+    /// [`Shift::log_at_unchecked`] of every `t` into `out`, the law chosen once (the WLF and
+    /// Arrhenius loops vectorise).
+    #[inline]
+    pub fn log_at_into(&self, t: &[f64], out: &mut [f64]) {
+        match self {
+            Shift::Wlf { c1, c2, t_ref } => {
+                for (o, &v) in out.iter_mut().zip(t) {
+                    let dt = v - t_ref;
+                    *o = -c1 * dt / (c2 + dt);
+                }
+            }
+            _ => {
+                for (o, &v) in out.iter_mut().zip(t) {
+                    *o = self.log_at_unchecked(v);
+                }
+            }
+        }
+    }
+
     /// log10 a_T(T), checked.
     pub fn log_at(&self, name: &'static str, t: f64) -> Result<f64> {
         self.check(name, t)?;
@@ -158,7 +189,7 @@ impl Shift {
     /// log10 a_T at every temperature of `t` (°C), in parallel; every T is checked first.
     pub fn log_at_many(&self, name: &'static str, t: &[f64]) -> Result<Vec<f64>> {
         crate::parallel::install(|| {
-            if let Some(i) = t.par_iter().position_first(|&v| self.check(name, v).is_err()) {
+            if let Some(i) = crate::parallel::first_failing(t, |&v| self.admits(v)) {
                 self.check(name, t[i]).map_err(|e| at_index(e, i))?;
             }
             let mut out = vec![0.0; t.len()];

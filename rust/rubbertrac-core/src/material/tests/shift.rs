@@ -53,3 +53,16 @@ fn table_refuses_temperatures_outside_it_and_many_names_the_index() {
     assert!(e.to_string().contains("outside the shift table") && e.to_string().contains("index 1"), "{e}");
     assert_eq!(s.log_at_many("T", &[0.0, 20.0]).unwrap(), vec![1.0, 0.0]);
 }
+
+#[test]
+fn admits_agrees_with_check_everywhere() {
+    let table = Shift::table(&[-30.0, 0.0, 40.0], &[4.0, 0.0, -3.0]).unwrap();
+    let laws = [Shift::wlf(8.86, 101.6, 20.0).unwrap(), Shift::arrhenius(1e5, 20.0).unwrap(), table];
+    let temps =
+        [f64::NAN, f64::NEG_INFINITY, -300.0, -273.15, -81.6, -81.5, -30.0, 0.0, 40.0, 41.0, f64::INFINITY];
+    for s in &laws {
+        for &t in &temps {
+            assert_eq!(s.admits(t), s.check("T", t).is_ok(), "{s:?} at {t}");
+        }
+    }
+}
