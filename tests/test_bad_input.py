@@ -997,6 +997,38 @@ for _meth in ("storage", "loss", "modulus", "tan_delta", "loss_compliance", "eva
         "MasterCurve", f"{_meth}-T-without-shift", functools.partial(getattr(_MT, _meth), 1, 30), D
     )
 case("MasterCurve", "direct-construction", lambda: rt.MasterCurve(), TypeError, "from_table")
+case("MasterCurve", "evaluate-quantities", lambda: _MC.evaluate(1.0, 20.0, quantities=["x"]), P)
+_KR = rt.Kraus(0.02, storage_ratio=0.4, loss_peak_ratio=2.0)
+case("MasterCurve.with_payne", "not-kraus", lambda: _MC.with_payne(0.5, 0.1), P, "payne")
+case("MasterCurve.with_payne", "amplitude-neg", lambda: _MC.with_payne(_KR, -1.0), P, "amplitude")
+case("MasterCurve.with_payne", "amplitude-inf", lambda: _MC.with_payne(_KR, INF), P, "amplitude")
+for _id, _kw, _name in [
+    ("gamma_c-zero", {"gamma_c": 0.0}, "gamma_c"),
+    ("gamma_c-nan", {"gamma_c": NAN}, "gamma_c"),
+    ("storage_ratio-zero", {"storage_ratio": 0.0}, "storage_ratio"),
+    ("storage_ratio-above-1", {"storage_ratio": 1.01}, "storage_ratio"),
+    ("loss_peak_ratio-below-1", {"loss_peak_ratio": 0.5}, "loss_peak_ratio"),
+    ("m-negative", {"m": -0.5}, "m must"),
+    ("reference-nan", {"reference_amplitude": NAN}, "reference_amplitude"),
+]:
+    _args: dict[str, Any] = {"gamma_c": 0.02, "storage_ratio": 0.4, "loss_peak_ratio": 2.0}
+    _args.update(_kw)
+    case("Kraus", _id, functools.partial(rt.Kraus, **_args), P, _name)
+case("Kraus", "factor-negative-amplitude", lambda: _KR.loss_factor([0.1, -0.1]), D, "amplitude")
+case("Kraus", "factor-nan", lambda: _KR.storage_factor(NAN), D, "amplitude")
+_KG = np.logspace(-4, -1, 8)
+case("KrausFit", "lengths", lambda: rt.Kraus.fit(_KG, np.ones(7), np.ones(8)), D, "lengths")
+case("KrausFit", "zero-amplitude", lambda: rt.Kraus.fit(_KG * 0, np.ones(8), np.ones(8)), D)
+case("KrausFit", "nan", lambda: rt.Kraus.fit(_KG, np.full(8, NAN), np.ones(8)), D, "storage")
+case("KrausFit", "few", lambda: rt.Kraus.fit(_KG[:4], np.ones(4), np.ones(4)), I, "distinct")
+case("KrausFit", "rising", lambda: rt.Kraus.fit(_KG, 1 + _KG, np.ones(8)), D, "Kraus shape")
+case(
+    "representative_compound",
+    "below-singularity",
+    lambda: rt.representative_compound().loss(1.0, -120.0),
+    D,
+    "singularity",
+)
 
 # set_num_threads, example_path ---------------------------------------------------------------
 case("set_num_threads", "above-4096", lambda: rt.set_num_threads(4097), P, "num_threads")

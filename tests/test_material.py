@@ -442,3 +442,201 @@ def test_core_classes_refuse_arrays_they_cannot_borrow(bad: Any) -> None:
         k.evaluate_into(np.ones(3), np.zeros(1), ["storage"], [np.empty(2)], np.empty(3, bool))
     with pytest.raises(ValueError, match="out"):
         k.evaluate_into(np.ones(3), np.zeros(1), ["storage"], [], np.empty(3, bool))
+
+
+# ------------------------------------------------------------------------------------------
+# The block kernel at awkward frequencies, subsets of quantities
+# ------------------------------------------------------------------------------------------
+
+
+def test_prony_block_kernel_agrees_with_the_reference_across_block_edges_and_extremes() -> None:
+    # 16-point blocks: lengths around multiples of 16, frequencies from 1e-300 to 1e300 rad/s
+    # (blocks with ωτ beyond 1e150 take the exact scalar path), one shift per point.
+    tau = np.logspace(-12, 3, 31)
+    g = 1e6 * tau**-0.25
+    c = rt.MasterCurve.from_prony(1e5, g, tau, t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0))
+    rng = np.random.default_rng(7)
+    for n in (1, 15, 16, 17, 33, 4096 + 5):
+        w = 10.0 ** rng.uniform(-250, 250, n)
+        T = rng.uniform(-20.0, 80.0, n)
+        wt = np.multiply.outer(w * 10.0 ** c.shift.log_at(T), tau)
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            # the textbook terms, each written in the form that cannot overflow at its x
+            s_term = np.where(wt < 1, wt**2 / (1 + wt**2), 1 / (1 + 1 / wt**2))
+            l_term = np.where(wt < 1, wt / (1 + wt**2), 1 / (wt + 1 / wt))
+        ref_gp, ref_gpp = 1e5 + s_term @ g, l_term @ g
+        v = c.evaluate(w, T)
+        assert v.storage is not None and v.loss is not None
+        np.testing.assert_allclose(v.storage, ref_gp, rtol=1e-13)
+        np.testing.assert_allclose(v.loss, ref_gpp, rtol=1e-13, atol=0)
+
+
+def test_evaluate_computes_only_the_requested_quantities_with_the_same_values() -> None:
+    c = rt.representative_compound()
+    w, T = np.logspace(-2, 10, 50), np.linspace(-40.0, 90.0, 50)
+    full = c.evaluate(w, T)
+    part = c.evaluate(w, T, quantities=("modulus", "loss"))
+    assert part.storage is None and part.tan_delta is None and part.loss_compliance is None
+    assert part.modulus is not None and part.loss is not None
+    np.testing.assert_array_equal(part.modulus, full.modulus)
+    np.testing.assert_array_equal(part.loss, full.loss)
+    one = c.evaluate(w, T, quantities="tan_delta")
+    np.testing.assert_array_equal(one.tan_delta, full.tan_delta)
+    for bad in (("stiffness",), (), ("loss", "loss"), 3):
+        with pytest.raises(P, match="quantities"):
+            c.evaluate(w, T, quantities=bad)  # type: ignore[arg-type]
+
+
+# ------------------------------------------------------------------------------------------
+# The representative compound: the magnitudes its docstring promises
+# ------------------------------------------------------------------------------------------
+
+
+def test_representative_compound_has_the_published_magnitudes_it_claims() -> None:
+    c = rt.representative_compound()
+    assert c.kind == "prony" and c.t_ref == 20.0 and isinstance(c.shift, rt.WLF)
+    # WLF: the universal constants at T_g = −50 °C, referred to 20 °C.
+    np.testing.assert_allclose(
+        c.shift.log_at([-50.0, 0.0]),
+        rt.WLF(17.44, 51.6, -50.0).log_at([-50.0, 0.0]) - rt.WLF(17.44, 51.6, -50.0).log_at(20.0),
+        rtol=1e-12,
+    )
+    w10 = 2 * np.pi * 10.0
+    T = np.arange(-90.0, 100.5, 0.5)
+    v = c.evaluate(w10, T)
+    t_loss, t_tand = T[np.argmax(v.loss)], T[np.argmax(v.tan_delta)]
+    print(
+        f"\nrepresentative compound, 10 Hz sweep: G'' max at {t_loss} °C, tan δ max at {t_tand} °C"
+    )
+    assert -55.0 <= t_loss <= -45.0  # "glass transition near −50 °C"
+    assert 3.0 <= t_tand - t_loss <= 15.0  # tan δ peaks above the G'' peak, as measured DMA do
+    rubbery = c.modulus(w10, 20.0)
+    glassy = c.modulus(1e12, -80.0)
+    print(f"|G*| 10 Hz 20 °C {rubbery / 1e6:.2f} MPa; glassy {glassy / 1e9:.2f} GPa")
+    assert 0.5e6 <= rubbery <= 5e6  # "of order 1 MPa rubbery"
+    assert 0.5e9 <= glassy <= 1e9  # "0.5–1 GPa glassy"
+    td0, td60 = c.tan_delta(w10, [0.0, 60.0])
+    assert td0 > 1.5 * td60 and 0.1 <= td0 <= 0.5 and 0.02 <= td60 <= 0.15
+    # T at the WLF singularity (20 − 121.6 °C) is refused.
+    with pytest.raises(D, match="singularity"):
+        c.modulus(1.0, -101.6)
+
+
+# ------------------------------------------------------------------------------------------
+# Payne effect: the Kraus model
+# ------------------------------------------------------------------------------------------
+
+
+def kraus_numpy(
+    gamma: NDArray[np.float64],
+    gc: float,
+    m: float,
+    g0: float,
+    ginf: float,
+    l_inf: float,
+    l_max: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Kraus (1984) in its absolute form, as printed by Ulmer (1996)."""
+    x = (gamma / gc) ** m
+    return ginf + (g0 - ginf) / (1 + x**2), l_inf + 2 * (l_max - l_inf) * x / (1 + x**2)
+
+
+@given(
+    st.floats(1e-3, 0.3),
+    st.floats(0.2, 2.0),
+    st.floats(0.05, 1.0),
+    st.floats(1.0, 5.0),
+    st.floats(0.0, 1e-2),
+    st.lists(st.floats(0.0, 2.0), min_size=1, max_size=20),
+)
+def test_kraus_factors_match_the_absolute_form(
+    gc: float, m: float, r: float, q: float, ref: float, gam: list[float]
+) -> None:
+    k = rt.Kraus(gc, storage_ratio=r, loss_peak_ratio=q, m=m, reference_amplitude=ref)
+    g = np.array(gam)
+    sp, lo = kraus_numpy(g, gc, m, 1.0, r, 1.0, q)
+    sp_ref, lo_ref = kraus_numpy(np.array([ref]), gc, m, 1.0, r, 1.0, q)
+    np.testing.assert_allclose(k.storage_factor(g), sp / sp_ref, rtol=1e-13)
+    np.testing.assert_allclose(k.loss_factor(g), lo / lo_ref, rtol=1e-13)
+    assert float(k.storage_factor(ref)) == pytest.approx(1.0, rel=1e-15)
+    assert float(k.loss_relative(gc)) == pytest.approx(q, rel=1e-13)
+    assert float(k.storage_relative(0.0)) == 1.0 and float(k.loss_relative(0.0)) == 1.0
+
+
+def test_kraus_fit_recovers_a_noisy_strain_sweep() -> None:
+    rng = np.random.default_rng(3)
+    g = np.logspace(-4, -0.3, 30)
+    sp, lo = kraus_numpy(g, 0.02, 0.55, 9e6, 2.5e6, 0.6e6, 1.8e6)
+    noise = 0.005  # 0.5 % measurement scatter
+    sp, lo = (
+        sp * (1 + noise * rng.standard_normal(g.size)),
+        lo * (1 + noise * rng.standard_normal(g.size)),
+    )
+    f = rt.Kraus.fit(g, sp, lo)
+    # With 0.5 % scatter on 30 points the parameters are determined to a few per cent; the
+    # residuals are the scatter itself.
+    assert f.model.gamma_c == pytest.approx(0.02, rel=0.08)
+    assert f.model.m == pytest.approx(0.55, rel=0.08)
+    assert f.model.storage_ratio == pytest.approx(2.5 / 9.0, rel=0.05)
+    assert f.model.loss_peak_ratio == pytest.approx(3.0, rel=0.05)
+    assert f.storage_rms < 2 * noise and f.loss_rms < 2 * noise
+    assert f.model.reference_amplitude == g.min() and f.n == 30
+
+
+def test_with_payne_scales_every_value_by_the_kraus_factors() -> None:
+    k = rt.Kraus(0.02, storage_ratio=0.4, loss_peak_ratio=2.0, reference_amplitude=0.001)
+    f = np.logspace(-2, 3, 40)
+    table = rt.MasterCurve.from_table(
+        f, 1e6 * (1 + f**0.3), 2e5 * (1 + f**0.2), t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0)
+    )
+    for c in (rt.representative_compound(), table):
+        p = c.with_payne(k, 0.05)
+        assert p.strain_amplitude == 0.05 and p.payne is k and c.payne is None
+        w, T = 2 * np.pi * np.logspace(-1, 2, 20), np.full(20, 25.0)
+        a, b = c.evaluate(w, T), p.evaluate(w, T)
+        np.testing.assert_allclose(b.storage, a.storage * k.storage_factor(0.05), rtol=1e-15)
+        np.testing.assert_allclose(b.loss, a.loss * k.loss_factor(0.05), rtol=1e-15)
+        # A second correction replaces the first; at the reference amplitude it is none.
+        np.testing.assert_allclose(
+            p.with_payne(k, 0.001).evaluate(w, T).storage, a.storage, rtol=1e-15
+        )
+    with pytest.raises(P, match="payne"):
+        table.with_payne("kraus", 0.05)  # type: ignore[arg-type]
+    for bad in (-0.1, float("nan"), "x"):
+        with pytest.raises(P, match="amplitude"):
+            table.with_payne(k, bad)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"gamma_c": 0.0}, "gamma_c"),
+        ({"gamma_c": float("inf")}, "gamma_c"),
+        ({"storage_ratio": 0.0}, "storage_ratio"),
+        ({"storage_ratio": 1.5}, "storage_ratio"),
+        ({"loss_peak_ratio": 0.9}, "loss_peak_ratio"),
+        ({"m": 0.0}, "m must"),
+        ({"m": 6.0}, "m must"),
+        ({"reference_amplitude": -1e-3}, "reference_amplitude"),
+        ({"gamma_c": "a"}, "gamma_c"),
+    ],
+)
+def test_kraus_refuses_parameters_outside_their_domain(kwargs: dict[str, Any], match: str) -> None:
+    args: dict[str, Any] = {"gamma_c": 0.02, "storage_ratio": 0.4, "loss_peak_ratio": 2.0}
+    args.update(kwargs)
+    with pytest.raises(P, match=match):
+        rt.Kraus(**args)
+
+
+def test_kraus_fit_refuses_bad_sweeps() -> None:
+    g = np.logspace(-4, -1, 10)
+    with pytest.raises(D, match="amplitude"):
+        rt.Kraus(0.02, storage_ratio=0.4, loss_peak_ratio=2.0).storage_factor([-1.0])
+    with pytest.raises(D, match="lengths"):
+        rt.Kraus.fit(g, np.ones(9), np.ones(10))
+    with pytest.raises(D, match="storage"):
+        rt.Kraus.fit(g, -np.ones(10), np.ones(10))
+    with pytest.raises(D, match="loss"):
+        rt.Kraus.fit(g, np.ones(10), np.full(10, np.nan))
+    with pytest.raises(I, match="distinct"):
+        rt.Kraus.fit(np.repeat(g[:4], 3)[:10], np.ones(10), np.ones(10))

@@ -28,9 +28,12 @@ from rubbertrac_rs.io import (
 from rubbertrac_rs.material import (
     WLF,
     Arrhenius,
+    Kraus,
+    KrausFit,
     MasterCurve,
     MasterCurveValues,
     ShiftTable,
+    representative_compound,
 )
 from rubbertrac_rs.surface import (
     Despiked,
@@ -61,6 +64,8 @@ __all__ = [
     "InsufficientDataError",
     "InvalidDataError",
     "InvalidParameterError",
+    "Kraus",
+    "KrausFit",
     "MasterCurve",
     "MasterCurveValues",
     "PowerSpectrum",
@@ -82,6 +87,7 @@ __all__ = [
     "height_distribution",
     "load_scan",
     "power_spectrum",
+    "representative_compound",
     "save_scan",
     "set_num_threads",
     "summits",

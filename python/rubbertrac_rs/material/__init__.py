@@ -1,9 +1,12 @@
-"""Viscoelastic master curves and shift factors (MODEL.md §7): G′, G″, |G*|, tan δ, J″."""
+"""Viscoelastic master curves and shift factors (MODEL.md §7): G′, G″, |G*|, tan δ, J″;
+the Payne effect (Kraus) and a built-in representative compound."""
 
+from rubbertrac_rs.material._compound import representative_compound
 from rubbertrac_rs.material._master import (
     MasterCurve,
     MasterCurveValues,
 )
+from rubbertrac_rs.material._payne import Kraus, KrausFit
 from rubbertrac_rs.material._shift import (
     WLF,
     Arrhenius,
@@ -12,8 +15,11 @@ from rubbertrac_rs.material._shift import (
 
 __all__ = [
     "Arrhenius",
+    "Kraus",
+    "KrausFit",
     "MasterCurve",
     "MasterCurveValues",
     "ShiftTable",
     "WLF",
+    "representative_compound",
 ]

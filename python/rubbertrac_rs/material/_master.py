@@ -8,6 +8,7 @@ data become shear by G = E/3, incompressible rubber). Evaluation runs in Rust, i
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,6 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._validation import as_float_array, finite
+from rubbertrac_rs.material._payne import Kraus
 from rubbertrac_rs.material._shift import Shift, as_points, as_shift
 
 __all__ = ["MasterCurve", "MasterCurveValues"]
@@ -38,18 +40,43 @@ class MasterCurveValues:
         tan δ = G″/G′.
     loss_compliance : ndarray of float64
         J″ = G″/|G*|² in 1/Pa (Eq. 6).
+
+        Each of these is None when :meth:`MasterCurve.evaluate` was asked for other
+        ``quantities`` only.
     extrapolated : ndarray of bool
         True where the reduced frequency ω a_T(T) lay outside a tabulated master curve and
         the value was extrapolated (only possible with ``extrapolate=True``); all False for a
         Prony series.
     """
 
-    storage: NDArray[np.float64]
-    loss: NDArray[np.float64]
-    modulus: NDArray[np.float64]
-    tan_delta: NDArray[np.float64]
-    loss_compliance: NDArray[np.float64]
+    storage: NDArray[np.float64] | None
+    loss: NDArray[np.float64] | None
+    modulus: NDArray[np.float64] | None
+    tan_delta: NDArray[np.float64] | None
+    loss_compliance: NDArray[np.float64] | None
     extrapolated: NDArray[np.bool_]
+
+
+def _quantity_names(quantities: Any) -> tuple[str, ...]:
+    """``quantities`` as a tuple of known, distinct names, or an InvalidParameterError."""
+    if isinstance(quantities, str):
+        quantities = (quantities,)
+    try:
+        names = tuple(quantities)
+    except TypeError:
+        raise InvalidParameterError(
+            f"quantities must be a sequence of names, got {quantities!r}"
+        ) from None
+    for q in names:
+        if q not in _QUANTITIES:
+            raise InvalidParameterError(
+                f"quantities: unknown quantity {q!r}; expected some of {', '.join(_QUANTITIES)}"
+            )
+    if not names or len(set(names)) != len(names):
+        raise InvalidParameterError(
+            f"quantities must name at least one quantity, each once, got {quantities!r}"
+        )
+    return names
 
 
 def _flat(a: NDArray[np.float64], shape: tuple[int, ...]) -> NDArray[np.float64]:
@@ -83,6 +110,11 @@ class MasterCurve:
         series, which is defined at every ω).
     omega_range : (float, float) or None
         The measured range of a table curve in rad/s at T_ref; None for a Prony series.
+    payne : Kraus or None
+        The strain-amplitude correction applied by :meth:`with_payne`, if any.
+    strain_amplitude : float or None
+        The amplitude (fraction) the curve is corrected to by :meth:`with_payne`; None for
+        the curve as measured.
     """
 
     t_ref: float
@@ -90,6 +122,8 @@ class MasterCurve:
     kind: str
     extrapolate: bool
     omega_range: tuple[float, float] | None
+    payne: Kraus | None
+    strain_amplitude: float | None
     _kernel: _core.MasterCurveKernel
 
     def __init__(self) -> None:
@@ -108,7 +142,52 @@ class MasterCurve:
         obj._kernel = kernel
         obj.t_ref, obj.shift, obj.kind, obj.extrapolate = t_ref, shift, kind, ext
         obj.omega_range = kernel.omega_range()
+        obj.payne, obj.strain_amplitude = None, None
         return obj
+
+    def with_payne(self, payne: Kraus, amplitude: float) -> MasterCurve:
+        """The same curve at the strain amplitude ``amplitude`` by a Payne-effect correction.
+
+        G′ and G″ are multiplied at every (ω, T) by ``payne.storage_factor(amplitude)`` and
+        ``payne.loss_factor(amplitude)`` (the model's amplitude dependence relative to its
+        ``reference_amplitude``, taken as independent of frequency and temperature), inside
+        the Rust kernel, so that everything built on the curve (friction, tread deformation)
+        sees the corrected moduli. MODEL.md §3: G″ in Eq. 11 is to be taken at the excitation
+        amplitude. Applying it again replaces the earlier correction.
+
+        Parameters
+        ----------
+        payne : Kraus
+            The amplitude model, e.g. from :meth:`Kraus.fit` of a strain sweep.
+        amplitude : float
+            Strain amplitude (fraction, 0.05 = 5 %), finite and ≥ 0.
+
+        Returns
+        -------
+        MasterCurve
+            A new curve; this one is unchanged.
+
+        Raises
+        ------
+        InvalidParameterError
+            ``payne`` not a :class:`Kraus`; ``amplitude`` not finite or < 0.
+        """
+        if not isinstance(payne, Kraus):
+            raise InvalidParameterError(f"payne must be a Kraus model, got {payne!r}")
+        try:
+            a = float(amplitude)
+        except (TypeError, ValueError):
+            raise InvalidParameterError(
+                f"amplitude must be a real number, got {amplitude!r}"
+            ) from None
+        if not (np.isfinite(a) and a >= 0.0):
+            raise InvalidParameterError(f"amplitude must be finite and >= 0, got {amplitude!r}")
+        kernel = self._kernel.with_scale(
+            float(payne.storage_factor(a)), float(payne.loss_factor(a))
+        )
+        out = MasterCurve._new(kernel, self.t_ref, self.shift, self.kind, self.extrapolate)
+        out.payne, out.strain_amplitude = payne, a
+        return out
 
     @classmethod
     def from_table(
@@ -296,14 +375,28 @@ class MasterCurve:
         friction; arguments, domain and errors as :meth:`storage`."""
         return self._one("loss_compliance", omega, T)
 
-    def evaluate(self, omega: ArrayLike, T: ArrayLike) -> MasterCurveValues:
+    def evaluate(
+        self, omega: ArrayLike, T: ArrayLike, *, quantities: Sequence[str] | None = None
+    ) -> MasterCurveValues:
         """G′, G″, |G*|, tan δ and J″ (Eq. 6) in one pass, with the extrapolation flags.
 
         Arguments and errors as :meth:`storage`; the fields are arrays of the broadcast shape.
+        ``quantities`` names the fields to compute (any of ``"storage"``, ``"loss"``,
+        ``"modulus"``, ``"tan_delta"``, ``"loss_compliance"``; default all five); the others
+        are None. The moduli are computed once per point whatever is asked; asking for fewer
+        saves the memory and the time of writing the rest (at 10⁷ points each field is 80 MB).
         """
-        values, ext = self._eval(omega, T, _QUANTITIES, True)
-        storage, loss, modulus, tan_delta, loss_compliance = values
-        return MasterCurveValues(storage, loss, modulus, tan_delta, loss_compliance, ext)
+        names = _QUANTITIES if quantities is None else _quantity_names(quantities)
+        values, ext = self._eval(omega, T, names, True)
+        got = dict(zip(names, values, strict=True))
+        return MasterCurveValues(
+            got.get("storage"),
+            got.get("loss"),
+            got.get("modulus"),
+            got.get("tan_delta"),
+            got.get("loss_compliance"),
+            ext,
+        )
 
     def __repr__(self) -> str:
         rng = ""

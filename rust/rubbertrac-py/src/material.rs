@@ -141,6 +141,19 @@ impl MasterCurveKernel {
         py.detach(|| c.evaluate_into(w, t, &q, &mut outs, flags)).map_err(to_py)
     }
 
+    /// The same curve with G′ × `storage_factor` and G″ × `loss_factor` (both > 0).
+    fn with_scale(&self, storage_factor: f64, loss_factor: f64) -> PyResult<Self> {
+        self.inner
+            .with_scale(storage_factor, loss_factor)
+            .map(|inner| MasterCurveKernel { inner })
+            .map_err(to_py)
+    }
+
+    /// The factors (on G′, on G″) of `with_scale`; (1, 1) without.
+    fn scale(&self) -> (f64, f64) {
+        self.inner.scale()
+    }
+
     /// The (ω_min, ω_max) of a table curve in rad/s, or None for a Prony series.
     fn omega_range(&self) -> Option<(f64, f64)> {
         match self.inner.source() {

@@ -140,6 +140,9 @@ pub struct MasterCurve {
     source: Source,
     t_ref: f64,
     shift: Option<Shift>,
+    /// Factors (on G′, on G″) applied to every value: a strain-amplitude (Payne) correction of
+    /// a linear master curve, (1, 1) without one.
+    scale: (f64, f64),
 }
 
 /// The values of [`MasterCurve::evaluate`].
@@ -184,7 +187,22 @@ impl MasterCurve {
                 }
             }
         }
-        Ok(MasterCurve { source, t_ref, shift })
+        Ok(MasterCurve { source, t_ref, shift, scale: (1.0, 1.0) })
+    }
+
+    /// The same curve with G′ multiplied by `storage_factor` and G″ by `loss_factor` at every
+    /// (ω, T), replacing any earlier factors: the strain-amplitude dependence of filled rubber
+    /// (Payne effect, e.g. a Kraus model evaluated at the excitation amplitude) taken as
+    /// independent of frequency and temperature. Both factors finite and > 0.
+    pub fn with_scale(&self, storage_factor: f64, loss_factor: f64) -> Result<Self> {
+        crate::error::check_positive("storage_factor", storage_factor)?;
+        crate::error::check_positive("loss_factor", loss_factor)?;
+        Ok(MasterCurve { scale: (storage_factor, loss_factor), ..self.clone() })
+    }
+
+    /// The factors (on G′, on G″) of [`MasterCurve::with_scale`]; (1, 1) without.
+    pub fn scale(&self) -> (f64, f64) {
+        self.scale
     }
 
     /// The master curve at T_ref.
@@ -265,13 +283,14 @@ impl MasterCurve {
     /// (G′, G″, outside the table) at ω (rad/s) and log10 a_T.
     #[inline]
     fn point(&self, omega: f64, log_at: f64) -> (f64, f64, bool) {
-        match &self.source {
+        let (a, b, out) = match &self.source {
             Source::Prony(p) => {
                 let (a, b) = p.eval(reduced_frequency(omega, log_at));
                 (a, b, false)
             }
             Source::Table(t) => t.eval_log(omega.log10() + log_at),
-        }
+        };
+        (a * self.scale.0, b * self.scale.1, out)
     }
 
     /// (G′, G″) at the first `m` of [`PRONY_BLOCK`] points (ω_j, log10 a_T,j), setting
@@ -291,7 +310,12 @@ impl MasterCurve {
                 for j in 0..m {
                     w[j] = reduced_frequency(omega[j], log_at[j]);
                 }
-                p.eval_block(&w)
+                let (mut gp, mut gpp) = p.eval_block(&w);
+                if self.scale != (1.0, 1.0) {
+                    gp.iter_mut().for_each(|v| *v *= self.scale.0);
+                    gpp.iter_mut().for_each(|v| *v *= self.scale.1);
+                }
+                (gp, gpp)
             }
             Source::Table(_) => {
                 let (mut gp, mut gpp) = ([0.0; PRONY_BLOCK], [0.0; PRONY_BLOCK]);

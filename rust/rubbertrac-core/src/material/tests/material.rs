@@ -72,3 +72,23 @@ fn a_shift_must_be_referred_to_the_curve_temperature() {
     let table = Shift::table(&[0.0, 20.0, 40.0], &[2.0, 0.5, -1.0]).unwrap();
     assert!(MasterCurve::new(Source::Prony(p), 20.0, Some(table)).is_err());
 }
+
+#[test]
+fn scale_multiplies_storage_and_loss_everywhere_and_is_checked() {
+    let p = Prony::new(1e6, &[1e8, 5e7], &[1e-6, 1e-3]).unwrap();
+    let m = MasterCurve::new(Source::Prony(p), 20.0, Some(Shift::wlf(8.86, 101.6, 20.0).unwrap())).unwrap();
+    let s = m.with_scale(0.6, 1.3).unwrap();
+    assert_eq!(s.scale(), (0.6, 1.3));
+    let omega: Vec<f64> = (0..40).map(|i| 10f64.powf(-3.0 + 0.3 * i as f64)).collect();
+    let q = [Quantity::Storage, Quantity::Loss];
+    let a = m.evaluate(&omega, &[0.0], &q, false).unwrap();
+    let b = s.evaluate(&omega, &[0.0], &q, false).unwrap();
+    for i in 0..omega.len() {
+        assert!((b.values[0][i] - 0.6 * a.values[0][i]).abs() <= 1e-15 * a.values[0][i]);
+        assert!((b.values[1][i] - 1.3 * a.values[1][i]).abs() <= 1e-15 * a.values[1][i]);
+        let la = s.log_shift("T", 0.0).unwrap();
+        let (gp, gpp, _) = s.moduli_reduced(omega[i], la);
+        assert_eq!((gp, gpp), (b.values[0][i], b.values[1][i]));
+    }
+    assert!(m.with_scale(0.0, 1.0).is_err() && m.with_scale(1.0, f64::NAN).is_err());
+}
