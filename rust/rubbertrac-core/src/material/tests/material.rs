@@ -83,11 +83,11 @@ fn scale_multiplies_storage_and_loss_everywhere_and_is_checked() {
     let q = [Quantity::Storage, Quantity::Loss];
     let a = m.evaluate(&omega, &[0.0], &q, false).unwrap();
     let b = s.evaluate(&omega, &[0.0], &q, false).unwrap();
-    for i in 0..omega.len() {
+    let la = s.log_shift("T", 0.0).unwrap();
+    for (i, &w) in omega.iter().enumerate() {
         assert!((b.values[0][i] - 0.6 * a.values[0][i]).abs() <= 1e-15 * a.values[0][i]);
         assert!((b.values[1][i] - 1.3 * a.values[1][i]).abs() <= 1e-15 * a.values[1][i]);
-        let la = s.log_shift("T", 0.0).unwrap();
-        let (gp, gpp, _) = s.moduli_reduced(omega[i], la);
+        let (gp, gpp, _) = s.moduli_reduced(w, la);
         assert_eq!((gp, gpp), (b.values[0][i], b.values[1][i]));
     }
     assert!(m.with_scale(0.0, 1.0).is_err() && m.with_scale(1.0, f64::NAN).is_err());
