@@ -6,7 +6,7 @@
 A generalised-Maxwell (Prony) curve of 20 terms (two per decade, g_i ~ 1/τ_i^0.3, G∞ = 1 MPa)
 with a WLF shift (C1 = 8.86, C2 = 101.6 K, T_ref = 20 °C) is evaluated at random points
 (ω log-uniform in 1e-2…1e8 rad/s, T uniform in −20…80 °C): |G*| and G″ by
-``MasterCurve.evaluate`` (one pass) and by a plain NumPy implementation of the same formulas
+``MasterCurve.evaluate(..., quantities=("modulus", "loss"))`` (one pass) and by a plain NumPy implementation of the same formulas
 (loop over terms, vectorised over points). Prints the best of ``--repeat`` times and the ratio.
 """
 
@@ -54,15 +54,18 @@ def main() -> None:
         f"{rt.get_num_threads()} rubbertrac threads; numpy {np.__version__}"
     )
     print(f"command: python benches/bench_material.py{' --quick' if args.quick else ''}")
-    # one pass for both quantities (MasterCurve.evaluate computes all five from one Prony sum)
-    t_ours, v = best(lambda: curve.evaluate(omega, T), args.repeat)
+    # one pass for both quantities: the Prony sum once per point, two outputs written
+    t_ours, v = best(lambda: curve.evaluate(omega, T, quantities=("modulus", "loss")), args.repeat)
     mod, loss = v.modulus, v.loss
+    assert mod is not None and loss is not None
+    t_all, _ = best(lambda: curve.evaluate(omega, T), args.repeat)
     t_ref, (mod_ref, loss_ref) = best(lambda: numpy_modulus_and_loss(omega, T), args.repeat)
     diff = max(float(np.max(np.abs(mod / mod_ref - 1))), float(np.max(np.abs(loss / loss_ref - 1))))
     print(
         f"|G*| and G'' at {n} (omega, T) points: ours {t_ours:.3f} s, NumPy {t_ref:.3f} s, "
         f"ratio {t_ref / t_ours:.1f}x, max rel diff {diff:.1e}"
     )
+    print(f"all five quantities (evaluate without quantities=): {t_all:.3f} s")
 
 
 if __name__ == "__main__":

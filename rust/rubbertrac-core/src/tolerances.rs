@@ -213,9 +213,11 @@ pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;
 pub const PRONY_LARGE_X: f64 = 1e100;
 
 /// [`crate::material::Prony::eval_block`] evaluates a block branch-free while every ωτ is below
-/// this: x² ≤ 1e300 and 1/(1 + x²) ≥ 1e-300 stay normal, so both term forms g x²/(1 + x²) and
-/// g x/(1 + x²) are accurate. Beyond it the block takes the exact scalar path.
-pub const PRONY_BLOCK_CLAMP: f64 = 1e150;
+/// this: (1 + x₁²)(1 + x₂²) ≤ 1e300 for the pair of terms that shares one division, and its
+/// reciprocal ≥ 1e-300 stays normal, so both term forms g x²/(1 + x²) and g x/(1 + x²) are
+/// accurate. Beyond it (ωτ > 1e75: far outside any measured relaxation spectrum) the block
+/// takes the exact scalar path.
+pub const PRONY_BLOCK_CLAMP: f64 = 1e75;
 
 /// |G*| and J″ of [`crate::material`] use √(G′² + G″²) and G″/(G′² + G″²) directly while the sum
 /// of squares lies in [MODULUS_SQUARES_MIN, MODULUS_SQUARES_MAX) (both normal, no overflow:

@@ -120,6 +120,11 @@ impl Prony {
 /// The vectorised body of [`Prony::eval_block`], compiled for the baseline target and, chosen
 /// at run time, for AVX2+FMA and AVX-512 (the `multiversion` crate does the CPU detection and
 /// dispatch; a wheel built for baseline x86-64 would otherwise run 2-wide SSE2 only).
+///
+/// The divisions bound the cost (a vector division issues every 8–16 cycles, a multiplication
+/// every cycle), so terms go in pairs sharing one: with d₁ = 1 + x₁², d₂ = 1 + x₂² and
+/// r = 1/(d₁ d₂), 1/d₁ = d₂ r and 1/d₂ = d₁ r (two roundings more, ≤ 2 ulp). d₁ d₂ stays
+/// finite because every ωτ is below [`PRONY_BLOCK_CLAMP`] = 1e75.
 #[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
 fn prony_block(
     g_inf: f64,
@@ -129,9 +134,21 @@ fn prony_block(
 ) -> ([f64; PRONY_BLOCK], [f64; PRONY_BLOCK]) {
     let mut gp = [g_inf; PRONY_BLOCK];
     let mut gpp = [0.0; PRONY_BLOCK];
-    for (&gi, &ti) in g.iter().zip(tau) {
+    let pairs = g.len() / 2;
+    for k in 0..pairs {
+        let (g1, g2, t1, t2) = (g[2 * k], g[2 * k + 1], tau[2 * k], tau[2 * k + 1]);
         for j in 0..PRONY_BLOCK {
-            // ωτ < PRONY_BLOCK_CLAMP here (checked by the caller): x² ≤ 1e300 is finite.
+            let (x1, x2) = (w[j] * t1, w[j] * t2);
+            let (d1, d2) = (1.0 + x1 * x1, 1.0 + x2 * x2);
+            let r = 1.0 / (d1 * d2);
+            let (i1, i2) = (d2 * r, d1 * r);
+            gp[j] += g1 * (x1 * x1 * i1) + g2 * (x2 * x2 * i2);
+            gpp[j] += g1 * (x1 * i1) + g2 * (x2 * i2);
+        }
+    }
+    if g.len() % 2 == 1 {
+        let (gi, ti) = (g[g.len() - 1], tau[g.len() - 1]);
+        for j in 0..PRONY_BLOCK {
             let x = w[j] * ti;
             let d = 1.0 / (1.0 + x * x);
             gp[j] += gi * (x * x * d);

@@ -88,7 +88,8 @@ fn scale_multiplies_storage_and_loss_everywhere_and_is_checked() {
         assert!((b.values[0][i] - 0.6 * a.values[0][i]).abs() <= 1e-15 * a.values[0][i]);
         assert!((b.values[1][i] - 1.3 * a.values[1][i]).abs() <= 1e-15 * a.values[1][i]);
         let (gp, gpp, _) = s.moduli_reduced(w, la);
-        assert_eq!((gp, gpp), (b.values[0][i], b.values[1][i]));
+        // the scalar path against the block kernel (pairs of terms share a division): ≤ 4 ulp
+        assert!((gp - b.values[0][i]).abs() <= 1e-15 * gp && (gpp - b.values[1][i]).abs() <= 1e-15 * gpp);
     }
     assert!(m.with_scale(0.0, 1.0).is_err() && m.with_scale(1.0, f64::NAN).is_err());
 }

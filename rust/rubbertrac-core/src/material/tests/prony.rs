@@ -37,6 +37,7 @@ fn block_kernel_matches_the_scalar_terms_across_the_clamp_and_limits() {
             (0..PRONY_BLOCK).map(|j| 10f64.powf(-20.0 + 2.5 * j as f64)).collect(),
             vec![1e-3, 1.0, 1e5],
             vec![1.0, 1e160, 2.0],
+            vec![1.0, 1e70, 1e-70, 3.0],
             vec![0.0, 1.0, f64::INFINITY],
             vec![1e-300; PRONY_BLOCK],
         ];
