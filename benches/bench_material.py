@@ -6,8 +6,9 @@
 A generalised-Maxwell (Prony) curve of 20 terms (two per decade, g_i ~ 1/τ_i^0.3, G∞ = 1 MPa)
 with a WLF shift (C1 = 8.86, C2 = 101.6 K, T_ref = 20 °C) is evaluated at random points
 (ω log-uniform in 1e-2…1e8 rad/s, T uniform in −20…80 °C): |G*| and G″ by
-``MasterCurve.evaluate(..., quantities=("modulus", "loss"))`` (one pass) and by a plain NumPy implementation of the same formulas
-(loop over terms, vectorised over points). Prints the best of ``--repeat`` times and the ratio.
+``MasterCurve.evaluate(..., quantities=("modulus", "loss"))`` (one pass) and by a plain
+NumPy implementation of the same formulas (loop over terms, vectorised over points). Prints
+the best of ``--repeat`` times and the ratio.
 """
 
 from __future__ import annotations

@@ -1022,6 +1022,26 @@ case("KrausFit", "zero-amplitude", lambda: rt.Kraus.fit(_KG * 0, np.ones(8), np.
 case("KrausFit", "nan", lambda: rt.Kraus.fit(_KG, np.full(8, NAN), np.ones(8)), D, "storage")
 case("KrausFit", "few", lambda: rt.Kraus.fit(_KG[:4], np.ones(4), np.ones(4)), I, "distinct")
 case("KrausFit", "rising", lambda: rt.Kraus.fit(_KG, 1 + _KG, np.ones(8)), D, "Kraus shape")
+_DMA = functools.partial(rt.load_dma, rt.example_path("pyvisco-master"))
+_DF = rt.DmaFormatError
+case("load_dma", "missing-file", lambda: rt.load_dma("/nonexistent/dma.csv"), _DF, "no such file")
+case("load_dma", "modulus-unknown", lambda: _DMA(modulus="bulk"), P, "modulus")
+case("load_dma", "columns-role", lambda: _DMA(columns={"speed": "f"}), P, "role")
+case("load_dma", "units-role", lambda: _DMA(units={"speed": "Hz"}), P, "role")
+case("load_dma", "units-unknown", lambda: _DMA(units={"storage": "psi"}), _DF, "unknown unit")
+case("load_dma", "units-wrong-kind", lambda: _DMA(units={"frequency": "MPa"}), _DF, "frequency")
+case("load_dma", "column-missing", lambda: _DMA(columns={"loss": "G''"}), _DF, "no column")
+case(
+    "load_shift_factors",
+    "not-shifts",
+    lambda: rt.load_shift_factors(rt.example_path("pyvisco-master")),
+    _DF,
+    "log_aT",
+)
+case("load_shift_factors", "missing", lambda: rt.load_shift_factors("/none.csv"), _DF, "no such")
+case("DmaData", "no-t_ref", lambda: _DMA().master_curve(), P, "t_ref")
+case("DmaData", "duplicates", lambda: _DMA().master_curve(t_ref=0, duplicates="x"), P, "dupl")
+case("DmaData", "refuse-dupl", lambda: _DMA().master_curve(t_ref=0, duplicates="error"), D)
 case(
     "representative_compound",
     "below-singularity",

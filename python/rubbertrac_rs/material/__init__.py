@@ -2,6 +2,7 @@
 the Payne effect (Kraus) and a built-in representative compound."""
 
 from rubbertrac_rs.material._compound import representative_compound
+from rubbertrac_rs.material._io import DmaData, DmaFormatError, load_dma, load_shift_factors
 from rubbertrac_rs.material._master import (
     MasterCurve,
     MasterCurveValues,
@@ -15,11 +16,15 @@ from rubbertrac_rs.material._shift import (
 
 __all__ = [
     "Arrhenius",
+    "DmaData",
+    "DmaFormatError",
     "Kraus",
     "KrausFit",
     "MasterCurve",
     "MasterCurveValues",
     "ShiftTable",
     "WLF",
+    "load_dma",
+    "load_shift_factors",
     "representative_compound",
 ]
