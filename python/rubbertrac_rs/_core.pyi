@@ -144,3 +144,63 @@ class MasterCurveKernel:
         flags: bool,
     ) -> tuple[list[NDArray[np.float64]], NDArray[np.bool_] | None]: ...
     def omega_range(self) -> tuple[float, float] | None: ...
+
+# material fits (rubbertrac_core::material::{fit, isotherms})
+# (x >= 0 minimising |A x - b|, |A x - b|, passes); a C-contiguous (m, n)
+def nnls(
+    a: NDArray[np.float64], b: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], float, int]: ...
+
+# (g_inf, g_i, tau_i, tau grid, rms G', max G', rms G'', max G'', NNLS passes, points) of a
+# table curve
+def fit_prony_table(
+    curve: MasterCurveKernel, terms_per_decade: float | None = None
+) -> tuple[
+    float,
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    float,
+    float,
+    float,
+    float,
+    int,
+    int,
+]: ...
+
+# ([c1, c2], [stderr c1, stderr c2], residuals, rms)
+def fit_wlf(
+    temperature: NDArray[np.float64], log_at: NDArray[np.float64], t_ref: float
+) -> tuple[list[float], list[float], NDArray[np.float64], float]: ...
+
+# ([E_a], [stderr], residuals, rms)
+def fit_arrhenius(
+    temperature: NDArray[np.float64], log_at: NDArray[np.float64], t_ref: float
+) -> tuple[list[float], list[float], NDArray[np.float64], float]: ...
+
+# (T, counts, log_at, log_bt, mismatch, overlap, anchor, omega, storage, loss, merged)
+def shift_isotherms(
+    omega: NDArray[np.float64],
+    storage: NDArray[np.float64],
+    loss: NDArray[np.float64],
+    temperature: NDArray[np.float64],
+    t_ref: float,
+    vertical: str = "none",
+    shift_on: str = "storage",
+    temperature_tolerance: float | None = None,
+    min_overlap: float | None = None,
+    merge_decades: float | None = None,
+    shift: ShiftFunction | None = None,
+) -> tuple[
+    NDArray[np.float64],
+    list[int],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    int,
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    list[int],
+]: ...

@@ -6,6 +6,11 @@ name                file (under ``rubbertrac_rs/data/``)
 ``captif-0``        ``captif/20211011_aylesbury_dec_station_0.dat``: CAPTIF test track (NZ),
                     laser texture profile, ~51 000 points at 0.0375 mm, MIT licence
 ``captif-1``        ``captif/20211011_aylesbury_dec_station_1.dat``: the same track, station 1
+``pyvisco-master``  ``pyvisco/freq_user_master.csv``: DMA master curve (E′, E″ in MPa over Hz,
+                    T_ref = −5 °C; names row, units row), pyvisco examples, BSD-3-Clause
+``pyvisco-raw``     ``pyvisco/freq_user_raw.csv``: the raw sweep, 21 isotherms −50 … 100 °C,
+                    0.1–100 Hz (f, E′, E″, T, set); its shift factors (T_ref = −5 °C) are
+                    ``pyvisco/freq_raw__shift_factors.csv``
 ``x3p-pyramid``     ``x3p/pyramid.x3p``: small ISO 25178-72 file (x3ptools, MIT)
 ``x3p-sample-land`` ``x3p/sample-land.x3p``: 918 × 256 confocal scan with a validity mask
 =================== ===================================================================
@@ -23,13 +28,16 @@ __all__ = ["example_path", "EXAMPLES"]
 EXAMPLES: dict[str, str] = {
     "captif-0": "captif/20211011_aylesbury_dec_station_0.dat",
     "captif-1": "captif/20211011_aylesbury_dec_station_1.dat",
+    "pyvisco-master": "pyvisco/freq_user_master.csv",
+    "pyvisco-raw": "pyvisco/freq_user_raw.csv",
     "x3p-pyramid": "x3p/pyramid.x3p",
     "x3p-sample-land": "x3p/sample-land.x3p",
 }
 
 
 def example_path(name: str = "captif-0") -> Path:
-    """Path of a bundled example measurement (see :data:`EXAMPLES`), for :func:`load_scan`.
+    """Path of a bundled example measurement (see :data:`EXAMPLES`): a scan for
+    :func:`load_scan`, or a DMA table (CSV).
 
     Raises
     ------

@@ -17,7 +17,9 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._validation import as_float_array, finite
-from rubbertrac_rs.material._shift import Shift, as_points, as_shift
+from rubbertrac_rs.material import _fit
+from rubbertrac_rs.material._fit import IsothermFit, PronyFit
+from rubbertrac_rs.material._shift import Shift, ShiftTable, as_points, as_shift
 
 __all__ = ["MasterCurve", "MasterCurveValues"]
 
@@ -83,6 +85,12 @@ class MasterCurve:
         series, which is defined at every ω).
     omega_range : (float, float) or None
         The measured range of a table curve in rad/s at T_ref; None for a Prony series.
+    fit : PronyFit, IsothermFit or None
+        How the curve was fitted: :meth:`fit_prony` (the series and its error) or
+        :meth:`from_isotherms` (the shifts and their mismatch); None otherwise.
+    shift_factors : ShiftTable or None
+        :meth:`from_isotherms` only: the isotherm temperatures and their log10 a_T
+        (``.temperature``, ``.log10_at``); None otherwise.
     """
 
     t_ref: float
@@ -90,6 +98,8 @@ class MasterCurve:
     kind: str
     extrapolate: bool
     omega_range: tuple[float, float] | None
+    fit: PronyFit | IsothermFit | None = None
+    shift_factors: ShiftTable | None = None
     _kernel: _core.MasterCurveKernel
 
     def __init__(self) -> None:
@@ -231,6 +241,196 @@ class MasterCurve:
         tau = as_float_array("tau_i", tau_i, ndim=(1,), allow_empty=True)
         kernel = _core.MasterCurveKernel.prony(g0, g, tau, tr, None if s is None else s._kernel)
         return cls._new(kernel, tr, s, "prony", True)
+
+    @classmethod
+    def fit_prony(
+        cls,
+        frequency: Any,
+        storage: ArrayLike | None = None,
+        loss: ArrayLike | None = None,
+        *,
+        t_ref: float | None = None,
+        unit: str = "Hz",
+        modulus: str = "shear",
+        shift: Any = None,
+        terms_per_decade: float = 2.0,
+    ) -> MasterCurve:
+        r"""A Prony series (generalised Maxwell model) fitted to a table by non-negative least
+        squares; the fit and its error are in ``.fit`` (:class:`PronyFit`).
+
+        The relaxation times are fixed, log-spaced from 1/ω_max to 1/ω_min of the data with
+        ``terms_per_decade`` per decade (both ends included); G∞ ≥ 0 and g_i ≥ 0 minimise
+
+        .. math::
+
+            \sum_k \left(\frac{G'_\mathrm{fit}(\omega_k)}{G'_k} - 1\right)^2
+                  + \left(\frac{G''_\mathrm{fit}(\omega_k)}{G''_k} - 1\right)^2
+
+        (relative errors, the first-order form of a fit in log G; G′ and G″ weigh the same),
+        solved by the Lawson–Hanson active-set NNLS in Rust. The points ω_k are the table's
+        log–log interpolant (:meth:`from_table`) sampled log-uniformly at 20 per decade over
+        its measured range, so every decade weighs the same however densely it was measured.
+        NNLS keeps only the terms it needs (typically about one per decade); the others are
+        dropped. G′ and G″ of the result are Kramers–Kronig consistent by construction; a
+        table that is not (noise, a poor superposition) shows as the fit error.
+
+        Parameters
+        ----------
+        frequency : array_like, shape (n,), or MasterCurve
+            Frequencies as in :meth:`from_table`, or a table MasterCurve to fit (then
+            ``storage``, ``loss``, ``unit``, ``modulus`` are not used, ``t_ref`` defaults to
+            the curve's and ``shift`` to the curve's shift function).
+        storage, loss : array_like, shape (n,)
+            G′, G″ (or E′, E″ with ``modulus="tensile"``) in Pa, as in :meth:`from_table`
+            (strictly monotone frequencies: merge duplicates first).
+        t_ref : float
+            Reference temperature in °C (required with arrays).
+        unit : {"Hz", "rad/s"}
+            Unit of ``frequency``.
+        modulus : {"shear", "tensile"}
+            ``"tensile"``: E = 3G (incompressible rubber).
+        shift : WLF, Arrhenius, ShiftTable, (T, log10_aT) or None
+            The shift function of the result, referred to ``t_ref``.
+        terms_per_decade : float
+            Candidate relaxation times per decade, in (0, 10]; default 2 (1 leaves a ripple of
+            a few per cent in G″).
+
+        Returns
+        -------
+        MasterCurve
+            A Prony curve (``kind == "prony"``) with ``.fit`` a :class:`PronyFit`.
+
+        Raises
+        ------
+        InvalidDataError, InsufficientDataError, InvalidParameterError
+            As :meth:`from_table` for the table; ``terms_per_decade`` not in (0, 10]; a curve
+            that is not a table; fewer than 3 frequencies.
+        """
+        return _fit.fit_prony(
+            cls,
+            frequency,
+            storage,
+            loss,
+            t_ref=t_ref,
+            unit=unit,
+            modulus=modulus,
+            shift=shift,
+            terms_per_decade=terms_per_decade,
+        )
+
+    @classmethod
+    def from_isotherms(
+        cls,
+        frequency: ArrayLike,
+        storage: ArrayLike,
+        loss: ArrayLike,
+        temperature: ArrayLike,
+        *,
+        t_ref: float,
+        unit: str = "Hz",
+        modulus: str = "shear",
+        vertical: bool | str = False,
+        shift_on: str = "storage",
+        shift: Any = None,
+        extrapolate: bool = False,
+        temperature_tolerance: float | None = None,
+        min_overlap: float | None = None,
+        merge_decades: float | None = None,
+    ) -> MasterCurve:
+        """A master curve from raw isotherms (a temperature–frequency sweep), shifted by
+        time–temperature superposition: G*(ω, T) = b_T G*(ω a_T, T_ref) (MODEL.md §7).
+
+        Method (in Rust; ``rubbertrac_core::material::isotherms``):
+
+        1. Points are grouped into isotherms by temperature (sorted temperatures closer than
+           ``temperature_tolerance`` belong together); an isotherm's temperature is the mean
+           of its points'.
+        2. The isotherm nearest ``t_ref`` is the anchor; every other isotherm is shifted
+           against its neighbour towards the anchor, outward: the shift δ (decades of ω)
+           minimises the mean squared mismatch of log G′ and log G″ over the overlap, each
+           curve's points against the other's log–log PCHIP interpolant, both ways, with at
+           least ``min_overlap`` decades of overlap (scan in 0.01-decade steps, then Brent).
+           This is pairwise least-squares superposition (Ferry, *Viscoelastic Properties of
+           Polymers*, 3rd ed. 1980, ch. 11; cf. the closed-form CFS criterion of Gergesova
+           et al., J. Rheol. 55 (2011) 1). G″ carries the shift where G′ is flat (glassy).
+        3. ``vertical``: False/"none" (b_T = 1); "temperature": b_T = T/T_ref in kelvin
+           (entropic elasticity at constant density, Ferry's Tρ/T_ref ρ_ref), applied before
+           matching; "fit": b_T fitted pairwise with δ (mean log mismatch).
+        4. The anchor-relative shifts are tabulated over the isotherm temperatures and
+           referred to ``t_ref`` by PCHIP interpolation, so ``t_ref`` may lie between
+           isotherms (never outside them).
+        5. All points at their reduced frequencies (moduli divided by b_T) are sorted, and
+           points of overlapping isotherms within ``merge_decades`` of a bin's first point are
+           averaged (geometric means): the table is strictly increasing in ω and does not
+           zigzag where isotherms overlap. It is then :meth:`from_table`.
+
+        Parameters
+        ----------
+        frequency, storage, loss : array_like, shape (n,)
+            The points of all isotherms, in any order of temperature; within an isotherm the
+            frequencies strictly monotone (either direction) in the order given. Moduli in Pa
+            (E′, E″ with ``modulus="tensile"``), finite and > 0.
+        temperature : array_like, shape (n,)
+            Temperature of each point in °C (as measured: a few tenths of a kelvin of drift
+            within an isotherm are fine).
+        t_ref : float
+            Reference temperature in °C, within the isotherms' temperatures.
+        unit : {"Hz", "rad/s"}
+            Unit of ``frequency``.
+        modulus : {"shear", "tensile"}
+            ``"tensile"``: E = 3G (incompressible rubber).
+        vertical : False, "none", "temperature" or "fit"
+            Vertical shift, see 3.
+        shift : WLF, Arrhenius, ShiftTable, (T, log10_aT) or None
+            None: the horizontal shifts are fitted and the curve's shift function is the
+            table of them (``.shift_factors``). Given (referred to ``t_ref``): the isotherms
+            are shifted by it (no fit; the mismatch is still reported) and it is the curve's
+            shift function.
+        extrapolate : bool
+            As :meth:`from_table`.
+        temperature_tolerance : float, optional
+            K, default 1.0.
+        min_overlap : float, optional
+            Decades, default 0.5.
+        merge_decades : float, optional
+            Decades ≥ 0, default 0.1 (below the 1/3-decade spacing of a standard sweep).
+
+        Returns
+        -------
+        MasterCurve
+            A table curve with ``.shift_factors`` (a :class:`ShiftTable` of the isotherm
+            temperatures and log10 a_T) and ``.fit`` (an :class:`IsothermFit`).
+
+        Raises
+        ------
+        InvalidDataError
+            Lengths that differ, empty, non-finite or ≤ 0 frequencies or moduli, non-finite
+            temperatures; non-monotone or duplicate frequencies within an isotherm; an
+            isotherm spanning more than ``temperature_tolerance``; ``t_ref`` outside the
+            isotherms; a ``shift`` not referred to ``t_ref``.
+        InsufficientDataError
+            A single isotherm; an isotherm of fewer than 3 points; isotherms too short for
+            ``min_overlap``.
+        InvalidParameterError
+            Unknown ``unit``, ``modulus`` or ``vertical``; bad tolerances.
+        """
+        return _fit.from_isotherms(
+            cls,
+            frequency,
+            storage,
+            loss,
+            temperature,
+            t_ref=t_ref,
+            unit=unit,
+            modulus=modulus,
+            vertical=vertical,
+            shift_on=shift_on,
+            shift=shift,
+            extrapolate=extrapolate,
+            temperature_tolerance=temperature_tolerance,
+            min_overlap=min_overlap,
+            merge_decades=merge_decades,
+        )
 
     def _eval(
         self, omega: ArrayLike, T: ArrayLike, quantities: tuple[str, ...], flags: bool

@@ -17,7 +17,7 @@ from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
 from rubbertrac_rs._validation import as_float_array, finite, positive
 
-__all__ = ["WLF", "Arrhenius", "ShiftTable", "GAS_CONSTANT"]
+__all__ = ["WLF", "Arrhenius", "ShiftTable", "ShiftFit", "GAS_CONSTANT"]
 
 #: Molar gas constant R in J/(mol K) (exact in the 2019 SI), as used by :class:`Arrhenius`.
 GAS_CONSTANT = 8.31446261815324
@@ -35,6 +35,70 @@ def _log_at(kernel: _core.ShiftFunction, T: ArrayLike) -> Any:
     if t.size == 0:
         return np.empty(t.shape)
     return kernel.log_at(t.ravel()).reshape(t.shape)[()]
+
+
+@dataclass(frozen=True, eq=False)
+class ShiftFit:
+    """How a shift law was fitted (:meth:`WLF.fit`, :meth:`Arrhenius.fit`): least squares in
+    log10 a_T with T_ref fixed.
+
+    Attributes
+    ----------
+    parameters : dict of str to float
+        The fitted parameters (``{"c1": …, "c2": …}`` or ``{"activation_energy": …}``).
+    stderr : dict of str to float
+        Their standard errors, from the Gauss–Newton covariance s² (JᵀJ)⁻¹ with
+        s² = SSE/(n − p) (meaningful when the residuals are random, not systematic).
+    temperature, log10_at : ndarray of float64
+        The data fitted (°C, decades).
+    residuals : ndarray of float64
+        Data − law, decades.
+    rms, max_abs : float
+        RMS and largest |residual|, decades.
+    """
+
+    parameters: dict[str, float]
+    stderr: dict[str, float]
+    temperature: NDArray[np.float64]
+    log10_at: NDArray[np.float64]
+    residuals: NDArray[np.float64]
+    rms: float
+    max_abs: float
+
+
+def _fit_data(
+    temperature: ArrayLike, log_at: ArrayLike, t_ref: float | None
+) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
+    """Validated (T, log10 a_T, t_ref) for a law fit; without ``t_ref`` the temperature whose
+    log10 a_T is exactly 0 (there must be exactly one)."""
+    t = as_float_array("temperature", temperature, ndim=(1,))
+    la = as_float_array("log_at", log_at, ndim=(1,))
+    if t_ref is None:
+        zero = np.flatnonzero(la == 0.0)
+        if zero.size != 1:
+            raise InvalidParameterError(
+                f"t_ref must be given: log_at is exactly 0 at {zero.size} temperatures, so the "
+                "reference temperature cannot be read from the data"
+            )
+        return t, la, float(t[zero[0]])
+    return t, la, finite("t_ref", t_ref)
+
+
+def _shift_fit(
+    names: tuple[str, ...], out: Any, t: NDArray[np.float64], la: NDArray[np.float64]
+) -> ShiftFit:
+    params, err, res, rms = out
+    for a in (t, la, res):
+        a.flags.writeable = False
+    return ShiftFit(
+        dict(zip(names, params, strict=True)),
+        dict(zip(names, err, strict=True)),
+        t,
+        la,
+        res,
+        float(rms),
+        float(np.max(np.abs(res))),
+    )
 
 
 class _ShiftBase:
@@ -101,6 +165,8 @@ class WLF(_ShiftBase):
     c1: float
     c2: float
     t_ref: float
+    #: How the law was fitted (:meth:`fit`), else None.
+    fit: ShiftFit | None = field(default=None, init=False, repr=False, compare=False)
     _kernel: _core.ShiftFunction = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -125,6 +191,42 @@ class WLF(_ShiftBase):
         """
         _, (c1, c2, tr) = self._kernel.with_reference(finite("t_ref", t_ref)).parameters()
         return WLF(c1, c2, tr)
+
+    @classmethod
+    def fit(
+        cls, temperature: ArrayLike, log_at: ArrayLike, *, t_ref: float | None = None
+    ) -> WLF:
+        """The WLF law fitted to shift factors by nonlinear least squares in log10 a_T.
+
+        T_ref is fixed (a_T(T_ref) = 1 exactly). For fixed C₂ the law is linear in C₁, which
+        is eliminated in closed form (variable projection, Golub & Pereyra, SIAM J. Numer.
+        Anal. 10 (1973) 413); C₂ is found by a log-spaced scan and Brent's method over
+        C₂ > max(0, T_ref − min T) (every data temperature above the singularity). The
+        result's ``.fit`` (:class:`ShiftFit`) holds C₁, C₂, their standard errors and the
+        residuals.
+
+        Parameters
+        ----------
+        temperature : array_like, shape (n,)
+            Temperatures in °C (at least 3 other than T_ref).
+        log_at : array_like, shape (n,)
+            log10 a_T at those temperatures.
+        t_ref : float, optional
+            Reference temperature in °C; default: the temperature where ``log_at`` is 0.
+
+        Raises
+        ------
+        InvalidDataError, InsufficientDataError, InvalidParameterError
+            Bad or too few data; no ``t_ref`` and not exactly one zero of ``log_at``.
+        ConvergenceError
+            The data do not follow a WLF law: the best C₂ runs to the end of its range
+            (log10 a_T linear in T, or curving beyond the nearest singularity), or C₁ ≤ 0.
+        """
+        t, la, tr = _fit_data(temperature, log_at, t_ref)
+        out = _core.fit_wlf(t, la, tr)
+        law = cls(out[0][0], out[0][1], tr)
+        object.__setattr__(law, "fit", _shift_fit(("c1", "c2"), out, t, la))
+        return law
 
 
 @dataclass(frozen=True)
@@ -153,6 +255,8 @@ class Arrhenius(_ShiftBase):
 
     activation_energy: float
     t_ref: float
+    #: How the law was fitted (:meth:`fit`), else None.
+    fit: ShiftFit | None = field(default=None, init=False, repr=False, compare=False)
     _kernel: _core.ShiftFunction = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -168,6 +272,34 @@ class Arrhenius(_ShiftBase):
         """The same E_a referred to ``t_ref`` (°C)."""
         self._kernel.with_reference(finite("t_ref", t_ref))
         return Arrhenius(self.activation_energy, float(t_ref))
+
+    @classmethod
+    def fit(
+        cls, temperature: ArrayLike, log_at: ArrayLike, *, t_ref: float | None = None
+    ) -> Arrhenius:
+        """The Arrhenius law fitted to shift factors by least squares in log10 a_T.
+
+        With T_ref fixed the law is linear in E_a: E_a = Σ x y / Σ x², x = (1/T − 1/T_ref)
+        /(R ln 10) in kelvin, standard error √(s²/Σx²), s² = SSE/(n − 1). The result's
+        ``.fit`` (:class:`ShiftFit`) holds E_a (J/mol), its standard error and the residuals.
+
+        Parameters
+        ----------
+        temperature, log_at, t_ref
+            As :meth:`WLF.fit` (at least 2 temperatures other than T_ref).
+
+        Raises
+        ------
+        InvalidDataError, InsufficientDataError, InvalidParameterError
+            As :meth:`WLF.fit`.
+        ConvergenceError
+            E_a ≤ 0 (log10 a_T not falling with T).
+        """
+        t, la, tr = _fit_data(temperature, log_at, t_ref)
+        out = _core.fit_arrhenius(t, la, tr)
+        law = cls(out[0][0], tr)
+        object.__setattr__(law, "fit", _shift_fit(("activation_energy",), out, t, la))
+        return law
 
 
 class ShiftTable(_ShiftBase):

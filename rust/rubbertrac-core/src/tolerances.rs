@@ -211,3 +211,61 @@ pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;
 /// Above this ωτ a Maxwell term of [`crate::material`]'s Prony series is taken as (g, g/(ωτ)):
 /// (ωτ)² would overflow near 1.3e154, and 1/(1 + (ωτ)²) is below 1e-200 long before.
 pub const PRONY_LARGE_X: f64 = 1e100;
+
+/// [`crate::material::fit::nnls`] gives up after max(this × n, [`NNLS_MIN_MAX_ITER`]) passes of
+/// its active-set loop for n unknowns (SciPy's `nnls` default is 3n; Lawson–Hanson terminates
+/// in at most a few n passes in practice).
+pub const NNLS_MAX_ITER_FACTOR: usize = 3;
+/// See [`NNLS_MAX_ITER_FACTOR`].
+pub const NNLS_MIN_MAX_ITER: usize = 30;
+
+/// Default relaxation times per decade of [`crate::material::fit::fit_prony`]. One per decade
+/// leaves a ripple of a few per cent in G″ (the Maxwell loss peak is ~1.1 decades wide at half
+/// height); two bring the fit to the noise of measured DMA data (measured on the shared
+/// pyvisco master curve: see tests/test_prony_fit.py) at a cost of 2 × 26 candidates.
+pub const PRONY_FIT_TERMS_PER_DECADE: f64 = 2.0;
+
+/// Most relaxation times per decade [`crate::material::fit::fit_prony`] accepts: closer τ_i
+/// give nearly collinear columns, and NNLS keeps about one term per decade anyway.
+pub const PRONY_FIT_MAX_TERMS_PER_DECADE: f64 = 10.0;
+
+/// Most candidate relaxation times of one Prony fit (a guard: 10 per decade over 200 decades).
+pub const PRONY_FIT_MAX_TERMS: usize = 2000;
+
+/// Points per decade at which [`crate::material::fit::fit_prony`]'s callers sample a tabulated
+/// master curve (log-uniform: every decade weighs the same however densely it was measured).
+pub const PRONY_FIT_SAMPLES_PER_DECADE: f64 = 20.0;
+
+/// Range of C₂ − max(0, max_i(T_ref − T_i)) (K) over which [`crate::material::fit::fit_wlf`]
+/// searches, and the number of log-spaced scan points before Brent's refinement.
+pub const WLF_FIT_C2_SPAN: (f64, f64) = (1e-3, 1e5);
+/// See [`WLF_FIT_C2_SPAN`].
+pub const WLF_FIT_C2_SCAN: usize = 321;
+/// Tolerance of the Brent refinement of ln(C₂ − C₂,min) in the WLF fit.
+pub const WLF_FIT_XTOL: f64 = 1e-10;
+
+/// Default tolerance (K) of [`crate::material::isotherms`]: sorted temperatures closer than this
+/// belong to one isotherm, and one isotherm may not span more. DMA sweeps hold each temperature
+/// to ±0.2 K (the shared pyvisco sweep: ≤ 0.31 K within an isotherm, 7–8 K between them).
+pub const ISOTHERM_TEMPERATURE_TOLERANCE: f64 = 1.0;
+
+/// Fewest points an isotherm must have to be shifted (two give only a straight line).
+pub const ISOTHERM_MIN_POINTS: usize = 3;
+
+/// Default least overlap (decades of ω) of two neighbouring shifted isotherms: below half a
+/// decade the mismatch rests on one or two points per curve and a spurious slide to the edge
+/// of the overlap can look like a match.
+pub const ISOTHERM_MIN_OVERLAP_DECADES: f64 = 0.5;
+
+/// Step (decades) of the scan of the horizontal shift between two isotherms, before Brent's
+/// refinement within one step of the best (well below the ~0.05-decade scatter of the shifts of
+/// measured isotherms).
+pub const ISOTHERM_SHIFT_SCAN_STEP: f64 = 0.01;
+
+/// Tolerance (decades) of the Brent refinement of a pairwise horizontal shift.
+pub const ISOTHERM_SHIFT_XTOL: f64 = 1e-6;
+
+/// Default width (decades of reduced ω) of the bins in which the shifted points of overlapping
+/// isotherms are averaged into one master-curve point: well below the 1/3-decade spacing of a
+/// standard sweep (0.1, 0.215, 0.464, 1 … Hz), so that one isotherm's own points never merge.
+pub const ISOTHERM_MERGE_DECADES: f64 = 0.1;

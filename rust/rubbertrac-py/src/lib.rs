@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 mod arrays;
 mod errors;
 mod material;
+mod material_fit;
 mod surface;
 
 /// Sets the number of worker threads of every kernel; 0 restores the default.
@@ -30,5 +31,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     surface::register(m)?;
     material::register(m)?;
+    material_fit::register(m)?;
     Ok(())
 }

@@ -17,7 +17,7 @@ type Evaluated<'py> = (Vec<Array<'py, f64>>, Option<Array<'py, bool>>);
 /// A validated shift function log10 a_T(T) (WLF, Arrhenius or a PCHIP table); T in °C.
 #[pyclass(frozen, module = "rubbertrac_rs._core")]
 pub struct ShiftFunction {
-    inner: Shift,
+    pub(crate) inner: Shift,
 }
 
 #[pymethods]
@@ -74,7 +74,7 @@ impl ShiftFunction {
 /// A validated master curve (Prony series or log–log table at t_ref) with its shift.
 #[pyclass(frozen, module = "rubbertrac_rs._core")]
 pub struct MasterCurveKernel {
-    inner: MasterCurve,
+    pub(crate) inner: MasterCurve,
 }
 
 fn curve(source: Source, t_ref: f64, shift: Option<PyRef<'_, ShiftFunction>>) -> PyResult<MasterCurveKernel> {

@@ -12,6 +12,8 @@
 //! ([`table`]). [`MasterCurve::evaluate`] returns, at broadcast (ω, T) points, any of G′, G″,
 //! |G*| = √(G′² + G″²), tan δ = G″/G′ and the loss compliance J″ = G″/|G*|² (Eq. 6).
 
+pub mod fit;
+pub mod isotherms;
 pub mod prony;
 pub mod shift;
 pub mod table;

@@ -354,7 +354,7 @@ pub fn fit_broken_line(x: &[f64], y: &[f64], w: &[f64], plateau: Plateau) -> Res
 /// interior iterate and the two end points, with its value.
 ///
 /// Converges to a local minimum of a continuous `f` to within `xtol·(1 + |x|)`.
-fn brent_minimize(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, xtol: f64) -> Result<(f64, f64)> {
+pub(crate) fn brent_minimize(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, xtol: f64) -> Result<(f64, f64)> {
     let golden = 0.5 * (3.0 - 5f64.sqrt());
     let (mut a, mut b) = (a.min(b), a.max(b));
     let (fa, fb) = (f(a), f(b));

@@ -1,0 +1,250 @@
+"""Fitted master curves (MODEL.md §7): a Prony series fitted by NNLS, raw isotherms shifted.
+
+The numerics run in Rust (``rubbertrac_core::material::{fit, isotherms}``); this module
+validates, converts units, and builds the results. :meth:`MasterCurve.fit_prony` and
+:meth:`MasterCurve.from_isotherms` call the functions here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rubbertrac_rs import _core
+from rubbertrac_rs._core import InvalidParameterError
+from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs.material._shift import ShiftTable, as_shift
+
+if TYPE_CHECKING:
+    from rubbertrac_rs.material._master import MasterCurve
+
+__all__ = ["PronyFit", "IsothermFit", "fit_prony", "from_isotherms"]
+
+
+@dataclass(frozen=True, eq=False)
+class PronyFit:
+    """How a Prony series was fitted (:meth:`MasterCurve.fit_prony`) and how well it fits.
+
+    The errors are relative, over the points fitted: the table sampled log-uniformly at 20
+    points per decade over its measured range (at T_ref).
+
+    Attributes
+    ----------
+    g_inf : float
+        Fitted equilibrium modulus G∞ in Pa (shear).
+    g_i, tau_i : ndarray of float64
+        The fitted terms with g_i > 0: moduli in Pa, relaxation times in s (increasing τ).
+    tau_grid : ndarray of float64
+        The candidate relaxation times (s), log-spaced from 1/ω_max to 1/ω_min.
+    terms_per_decade : float
+        Candidates per decade.
+    rms_storage, max_storage : float
+        RMS and largest |G′_fit/G′ − 1|.
+    rms_loss, max_loss : float
+        RMS and largest |G″_fit/G″ − 1|.
+    n_points : int
+        Frequencies fitted (each gives one G′ and one G″ equation).
+    iterations : int
+        Passes of the NNLS active-set loop.
+    """
+
+    g_inf: float
+    g_i: NDArray[np.float64]
+    tau_i: NDArray[np.float64]
+    tau_grid: NDArray[np.float64]
+    terms_per_decade: float
+    rms_storage: float
+    max_storage: float
+    rms_loss: float
+    max_loss: float
+    n_points: int
+    iterations: int
+
+
+@dataclass(frozen=True, eq=False)
+class IsothermFit:
+    """How raw isotherms were shifted into a master curve (:meth:`MasterCurve.from_isotherms`).
+
+    Per isotherm, in increasing temperature.
+
+    Attributes
+    ----------
+    temperature : ndarray of float64
+        Mean temperature of each isotherm's points, °C.
+    log10_at : ndarray of float64
+        Horizontal shift log10 a_T, referred to T_ref (interpolated there: a_T(T_ref) = 1).
+    log10_bt : ndarray of float64
+        Vertical shift log10 b_T (0 for ``vertical="none"``): the moduli were divided by b_T.
+    mismatch : ndarray of float64
+        RMS mismatch, in decades of G′ and G″ together, of each isotherm against its neighbour
+        towards the anchor at the shift found (0 for the anchor): about 0.01 for good
+        superposition (2 %); values well above flag a thermorheologically complex region.
+    overlap : ndarray of float64
+        Overlap in decades of ω with that neighbour (0 for the anchor).
+    counts : tuple of int
+        Points in each isotherm.
+    anchor_temperature : float
+        Temperature of the isotherm nearest T_ref, from which the shifts were built outward.
+    vertical : str
+        ``"none"``, ``"temperature"`` or ``"fit"``.
+    fitted : bool
+        True if the horizontal shifts were fitted; False if taken from ``shift=``.
+    merged : ndarray of int
+        Raw points averaged into each point of the master curve.
+    """
+
+    temperature: NDArray[np.float64]
+    log10_at: NDArray[np.float64]
+    log10_bt: NDArray[np.float64]
+    mismatch: NDArray[np.float64]
+    overlap: NDArray[np.float64]
+    counts: tuple[int, ...]
+    anchor_temperature: float
+    vertical: str
+    fitted: bool
+    merged: NDArray[np.int64]
+
+
+def _unit_modulus(unit: Any, modulus: Any) -> None:
+    if unit not in ("Hz", "rad/s"):
+        raise InvalidParameterError(f'unit must be "Hz" or "rad/s", got {unit!r}')
+    if modulus not in ("shear", "tensile"):
+        raise InvalidParameterError(f'modulus must be "shear" or "tensile", got {modulus!r}')
+
+
+def fit_prony(
+    cls: type[MasterCurve],
+    frequency: Any,
+    storage: ArrayLike | None,
+    loss: ArrayLike | None,
+    *,
+    t_ref: float | None,
+    unit: str,
+    modulus: str,
+    shift: Any,
+    terms_per_decade: float,
+) -> MasterCurve:
+    """See :meth:`MasterCurve.fit_prony`."""
+    tpd = positive("terms_per_decade", terms_per_decade)
+    if isinstance(frequency, cls):
+        curve = frequency
+        if storage is not None or loss is not None:
+            raise InvalidParameterError(
+                "storage and loss must not be given with a MasterCurve (it holds them)"
+            )
+        if curve.kind != "table":
+            raise InvalidParameterError(
+                f"frequency: a table MasterCurve or a frequency array is required, got a "
+                f"{curve.kind} curve"
+            )
+        if t_ref is not None and finite("t_ref", t_ref) != curve.t_ref:
+            raise InvalidParameterError(
+                f"t_ref = {t_ref} differs from the curve's t_ref = {curve.t_ref}; omit it"
+            )
+        tr = curve.t_ref
+        s = curve.shift if shift is None else as_shift(shift)
+    else:
+        if storage is None or loss is None:
+            raise InvalidParameterError(
+                "storage and loss are required with a frequency array (or pass a MasterCurve)"
+            )
+        if t_ref is None:
+            raise InvalidParameterError("t_ref is required with a frequency array")
+        curve = cls.from_table(frequency, storage, loss, t_ref=t_ref, unit=unit, modulus=modulus)
+        tr, s = curve.t_ref, as_shift(shift)
+    g_inf, g, tau, grid, rs, ms, rl, ml, it, n = _core.fit_prony_table(curve._kernel, tpd)
+    out = cls.from_prony(g_inf, g, tau, t_ref=tr, shift=s)
+    for a in (g, tau, grid):
+        a.flags.writeable = False
+    out.fit = PronyFit(g_inf, g, tau, grid, tpd, rs, ms, rl, ml, n, it)
+    return out
+
+
+_VERTICAL = {False: "none", "none": "none", "temperature": "temperature", "fit": "fit"}
+
+
+def from_isotherms(
+    cls: type[MasterCurve],
+    frequency: ArrayLike,
+    storage: ArrayLike,
+    loss: ArrayLike,
+    temperature: ArrayLike,
+    *,
+    t_ref: float,
+    unit: str,
+    modulus: str,
+    vertical: Any,
+    shift_on: Any,
+    shift: Any,
+    extrapolate: bool,
+    temperature_tolerance: float | None,
+    min_overlap: float | None,
+    merge_decades: float | None,
+) -> MasterCurve:
+    """See :meth:`MasterCurve.from_isotherms`."""
+    _unit_modulus(unit, modulus)
+    if isinstance(vertical, bool | np.bool_) and vertical:
+        raise InvalidParameterError(
+            'vertical must be False, "none", "temperature" or "fit", got True (say which)'
+        )
+    key = bool(vertical) if isinstance(vertical, bool | np.bool_) else vertical
+    if not isinstance(key, str | bool) or key not in _VERTICAL:
+        raise InvalidParameterError(
+            f'vertical must be False, "none", "temperature" or "fit", got {vertical!r}'
+        )
+    vert = _VERTICAL[key]
+    if shift_on not in ("storage", "loss", "both"):
+        raise InvalidParameterError(
+            f'shift_on must be "storage", "loss" or "both", got {shift_on!r}'
+        )
+    if not isinstance(extrapolate, bool | np.bool_):
+        raise InvalidParameterError(f"extrapolate must be True or False, got {extrapolate!r}")
+    tr = finite("t_ref", t_ref)
+    s = as_shift(shift)
+    opts = [
+        None if v is None else positive(name, v)
+        for name, v in (("temperature_tolerance", temperature_tolerance), ("min_overlap", min_overlap))
+    ]
+    merge = None if merge_decades is None else finite("merge_decades", merge_decades)
+    f = as_float_array("frequency", frequency, ndim=(1,))
+    gp = as_float_array("storage", storage, ndim=(1,))
+    gpp = as_float_array("loss", loss, ndim=(1,))
+    t = as_float_array("temperature", temperature, ndim=(1,))
+    omega = 2.0 * np.pi * f if unit == "Hz" else f
+    if modulus == "tensile":
+        gp, gpp = gp / 3.0, gpp / 3.0
+    temps, counts, log_at, log_bt, mis, ovl, anchor, w, a, b, merged = _core.shift_isotherms(
+        omega,
+        gp,
+        gpp,
+        t,
+        tr,
+        vert,
+        shift_on,
+        opts[0],
+        opts[1],
+        merge,
+        None if s is None else s._kernel,
+    )
+    factors = ShiftTable(temps, log_at)
+    out = cls.from_table(
+        w,
+        a,
+        b,
+        t_ref=tr,
+        unit="rad/s",
+        shift=factors if s is None else s,
+        extrapolate=bool(extrapolate),
+    )
+    for arr in (temps, log_at, log_bt, mis, ovl):
+        arr.flags.writeable = False
+    m = np.asarray(merged, dtype=np.int64)
+    m.flags.writeable = False
+    out.shift_factors = factors
+    out.fit = IsothermFit(
+        temps, log_at, log_bt, mis, ovl, tuple(counts), float(temps[anchor]), vert, s is None, m
+    )
+    return out

@@ -1,0 +1,179 @@
+//! Binding of `rubbertrac_core::material::{fit, isotherms}`: NNLS, Prony fits, shift-law fits
+//! and the shifting of raw isotherms (MODEL.md §7).
+
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use rubbertrac_core::material::fit::{self, LawFit};
+use rubbertrac_core::material::isotherms::{self, Criterion, IsothermOptions, Vertical};
+use rubbertrac_core::material::{Shift, Source};
+use rubbertrac_core::tolerances::{
+    ISOTHERM_MERGE_DECADES, ISOTHERM_MIN_OVERLAP_DECADES, ISOTHERM_TEMPERATURE_TOLERANCE,
+    PRONY_FIT_TERMS_PER_DECADE,
+};
+
+use crate::arrays::slice1;
+use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
+use crate::material::{MasterCurveKernel, ShiftFunction};
+
+type Array<'py> = Bound<'py, PyArray1<f64>>;
+/// (g_inf, g_i, tau_i, tau grid, rms G′, max G′, rms G″, max G″, NNLS passes, points).
+type PronyTuple<'py> = (f64, Array<'py>, Array<'py>, Array<'py>, f64, f64, f64, f64, usize, usize);
+/// (parameters, standard errors, residuals, rms).
+type LawTuple<'py> = (Vec<f64>, Vec<f64>, Array<'py>, f64);
+/// (T, counts, log_at, log_bt, mismatch, overlap, anchor, omega, storage, loss, merged).
+type IsoTuple<'py> = (
+    Array<'py>,
+    Vec<usize>,
+    Array<'py>,
+    Array<'py>,
+    Array<'py>,
+    Array<'py>,
+    usize,
+    Array<'py>,
+    Array<'py>,
+    Array<'py>,
+    Vec<usize>,
+);
+
+/// (x ≥ 0 minimising ‖A x − b‖, ‖A x − b‖, passes) for a C-contiguous float64 `a` (m × n).
+#[pyfunction]
+fn nnls<'py>(
+    py: Python<'py>,
+    a: PyReadonlyArray2<'py, f64>,
+    b: PyReadonlyArray1<'py, f64>,
+) -> PyResult<(Array<'py>, f64, usize)> {
+    let (m, n) = (a.shape()[0], a.shape()[1]);
+    if !a.is_c_contiguous() {
+        return Err(InvalidDataError::new_err("A: array must be C-contiguous float64"));
+    }
+    let data =
+        a.as_slice().map_err(|_| InvalidDataError::new_err("A: array must be C-contiguous float64"))?;
+    let b = slice1("b", &b)?;
+    let r = py.detach(|| fit::nnls_row_major(data, m, n, b)).map_err(to_py)?;
+    Ok((r.x.into_pyarray(py), r.residual_norm, r.iterations))
+}
+
+/// A Prony series fitted by NNLS to a table master curve (sampled log-uniformly).
+#[pyfunction]
+#[pyo3(signature = (curve, terms_per_decade=None))]
+fn fit_prony_table<'py>(
+    py: Python<'py>,
+    curve: PyRef<'py, MasterCurveKernel>,
+    terms_per_decade: Option<f64>,
+) -> PyResult<PronyTuple<'py>> {
+    let Source::Table(t) = curve.inner.source() else {
+        return Err(InvalidParameterError::new_err("curve: a table master curve is required"));
+    };
+    let tpd = terms_per_decade.unwrap_or(PRONY_FIT_TERMS_PER_DECADE);
+    let f = py.detach(|| fit::fit_prony_table(t, tpd)).map_err(to_py)?;
+    Ok((
+        f.prony.g_inf(),
+        f.prony.g().to_vec().into_pyarray(py),
+        f.prony.tau().to_vec().into_pyarray(py),
+        f.tau_grid.into_pyarray(py),
+        f.rms_storage,
+        f.max_storage,
+        f.rms_loss,
+        f.max_loss,
+        f.iterations,
+        f.n_points,
+    ))
+}
+
+fn law_tuple(py: Python<'_>, f: LawFit) -> LawTuple<'_> {
+    let params = match f.shift {
+        Shift::Wlf { c1, c2, .. } => vec![c1, c2],
+        Shift::Arrhenius { activation_energy, .. } => vec![activation_energy],
+        _ => Vec::new(),
+    };
+    (params, f.stderr, f.residuals.into_pyarray(py), f.rms)
+}
+
+/// WLF fitted to (T °C, log10 a_T) at fixed t_ref: ([c1, c2], [σ_c1, σ_c2], residuals, rms).
+#[pyfunction]
+fn fit_wlf<'py>(
+    py: Python<'py>,
+    temperature: PyReadonlyArray1<'py, f64>,
+    log_at: PyReadonlyArray1<'py, f64>,
+    t_ref: f64,
+) -> PyResult<LawTuple<'py>> {
+    let (t, l) = (slice1("temperature", &temperature)?, slice1("log_at", &log_at)?);
+    let f = py.detach(|| fit::fit_wlf(t, l, t_ref)).map_err(to_py)?;
+    Ok(law_tuple(py, f))
+}
+
+/// Arrhenius fitted to (T °C, log10 a_T) at fixed t_ref: ([E_a], [σ], residuals, rms).
+#[pyfunction]
+fn fit_arrhenius<'py>(
+    py: Python<'py>,
+    temperature: PyReadonlyArray1<'py, f64>,
+    log_at: PyReadonlyArray1<'py, f64>,
+    t_ref: f64,
+) -> PyResult<LawTuple<'py>> {
+    let (t, l) = (slice1("temperature", &temperature)?, slice1("log_at", &log_at)?);
+    let f = py.detach(|| fit::fit_arrhenius(t, l, t_ref)).map_err(to_py)?;
+    Ok(law_tuple(py, f))
+}
+
+/// Raw isotherms (ω rad/s, G′, G″ Pa, T °C) shifted into a master curve at t_ref; with `shift`
+/// the horizontal shifts are taken from it instead of fitted.
+#[pyfunction]
+#[pyo3(signature = (
+    omega, storage, loss, temperature, t_ref, vertical="none", shift_on="storage", temperature_tolerance=None,
+    min_overlap=None, merge_decades=None, shift=None
+))]
+#[allow(clippy::too_many_arguments)]
+fn shift_isotherms<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    storage: PyReadonlyArray1<'py, f64>,
+    loss: PyReadonlyArray1<'py, f64>,
+    temperature: PyReadonlyArray1<'py, f64>,
+    t_ref: f64,
+    vertical: &str,
+    shift_on: &str,
+    temperature_tolerance: Option<f64>,
+    min_overlap: Option<f64>,
+    merge_decades: Option<f64>,
+    shift: Option<PyRef<'py, ShiftFunction>>,
+) -> PyResult<IsoTuple<'py>> {
+    let (w, a, b, t) = (
+        slice1("frequency", &omega)?,
+        slice1("storage", &storage)?,
+        slice1("loss", &loss)?,
+        slice1("temperature", &temperature)?,
+    );
+    let options = IsothermOptions {
+        vertical: Vertical::parse(vertical).map_err(to_py)?,
+        shift_on: Criterion::parse(shift_on).map_err(to_py)?,
+        temperature_tolerance: temperature_tolerance.unwrap_or(ISOTHERM_TEMPERATURE_TOLERANCE),
+        min_overlap: min_overlap.unwrap_or(ISOTHERM_MIN_OVERLAP_DECADES),
+        merge_decades: merge_decades.unwrap_or(ISOTHERM_MERGE_DECADES),
+    };
+    let fixed: Option<Shift> = shift.map(|s| s.inner.clone());
+    let r = py
+        .detach(|| isotherms::shift_isotherms(w, a, b, t, t_ref, &options, fixed.as_ref()))
+        .map_err(to_py)?;
+    Ok((
+        r.temperature.into_pyarray(py),
+        r.counts,
+        r.log_at.into_pyarray(py),
+        r.log_bt.into_pyarray(py),
+        r.mismatch.into_pyarray(py),
+        r.overlap.into_pyarray(py),
+        r.anchor,
+        r.omega.into_pyarray(py),
+        r.storage.into_pyarray(py),
+        r.loss.into_pyarray(py),
+        r.merged,
+    ))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(nnls, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_prony_table, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_wlf, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_arrhenius, m)?)?;
+    m.add_function(wrap_pyfunction!(shift_isotherms, m)?)?;
+    Ok(())
+}
