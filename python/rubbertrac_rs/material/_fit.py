@@ -206,7 +206,10 @@ def from_isotherms(
     s = as_shift(shift)
     opts = [
         None if v is None else positive(name, v)
-        for name, v in (("temperature_tolerance", temperature_tolerance), ("min_overlap", min_overlap))
+        for name, v in (
+            ("temperature_tolerance", temperature_tolerance),
+            ("min_overlap", min_overlap),
+        )
     ]
     merge = None if merge_decades is None else finite("merge_decades", merge_decades)
     f = as_float_array("frequency", frequency, ndim=(1,))

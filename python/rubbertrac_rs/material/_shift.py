@@ -193,9 +193,7 @@ class WLF(_ShiftBase):
         return WLF(c1, c2, tr)
 
     @classmethod
-    def fit(
-        cls, temperature: ArrayLike, log_at: ArrayLike, *, t_ref: float | None = None
-    ) -> WLF:
+    def fit(cls, temperature: ArrayLike, log_at: ArrayLike, *, t_ref: float | None = None) -> WLF:
         """The WLF law fitted to shift factors by nonlinear least squares in log10 a_T.
 
         T_ref is fixed (a_T(T_ref) = 1 exactly). For fixed C₂ the law is linear in C₁, which
