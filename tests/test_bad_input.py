@@ -998,6 +998,114 @@ for _meth in ("storage", "loss", "modulus", "tan_delta", "loss_compliance", "eva
     )
 case("MasterCurve", "direct-construction", lambda: rt.MasterCurve(), TypeError, "from_table")
 
+# MasterCurve.fit_prony, MasterCurve.from_isotherms, WLF.fit, Arrhenius.fit -----------------
+_PW = np.logspace(0, 3, 7)
+_PG1, _PG2 = 1e6 * _PW**0.2, 1e5 * _PW**0.1
+mf = rt.MasterCurve.fit_prony
+for _id, _args, _kw, _kind, _name in [
+    ("terms_per_decade-zero", (_PW, _PG1, _PG2), {"terms_per_decade": 0.0}, P, "terms_per_decade"),
+    ("terms_per_decade-nan", (_PW, _PG1, _PG2), {"terms_per_decade": NAN}, P, "terms_per_decade"),
+    ("terms_per_decade-11", (_PW, _PG1, _PG2), {"terms_per_decade": 11.0}, P, "terms_per_decade"),
+    ("terms_per_decade-str", (_PW, _PG1, _PG2), {"terms_per_decade": "2"}, P, "terms_per_decade"),
+    ("frequency-non-monotone", (_PW[[0, 2, 1, 3, 4, 5, 6]], _PG1, _PG2), {}, D, "frequency"),
+    ("frequency-duplicate", (_PW[[0, 1, 1, 3, 4, 5, 6]], _PG1, _PG2), {}, D, "duplicate"),
+    ("frequency-nan", (np.r_[NAN, _PW[1:]], _PG1, _PG2), {}, D, "frequency"),
+    ("storage-negative", (_PW, -_PG1, _PG2), {}, D, "storage"),
+    ("loss-nan", (_PW, _PG1, np.r_[NAN, _PG2[1:]]), {}, D, "loss"),
+    ("loss-missing", (_PW, _PG1), {}, P, "storage and loss"),
+    ("two-points", (_PW[:2], _PG1[:2], _PG2[:2]), {}, I, "frequency"),
+    ("unit-unknown", (_PW, _PG1, _PG2), {"unit": "kHz"}, P, "unit"),
+    ("modulus-unknown", (_PW, _PG1, _PG2), {"modulus": "bulk"}, P, "modulus"),
+    ("t_ref-missing", (_PW, _PG1, _PG2), {"t_ref": None}, P, "t_ref"),
+    ("t_ref-nan", (_PW, _PG1, _PG2), {"t_ref": NAN}, P, "t_ref"),
+    ("shift-other-t_ref", (_PW, _PG1, _PG2), {"shift": rt.WLF(8.86, 101.6, 50.0)}, D, "shift"),
+    ("prony-curve", (mp(1e6, [1e7], [1.0], t_ref=0.0),), {}, P, "table"),
+]:
+    case(
+        "MasterCurve.fit_prony",
+        _id,
+        functools.partial(mf, *_args, **({"t_ref": 0.0} | _kw)),
+        _kind,
+        _name,
+    )
+
+# two isotherms of four points: 0 °C and 10 °C, 1–1000 Hz
+_IF = np.tile(np.logspace(0, 3, 4), 2)
+_IT = np.repeat([0.0, 10.0], 4)
+_IG1, _IG2 = 1e6 * _IF**0.3 * (1 + _IT / 100), 1e5 * _IF**0.2
+mi = rt.MasterCurve.from_isotherms
+
+
+def _iso(**kw: Any) -> Any:
+    a = {"frequency": _IF, "storage": _IG1, "loss": _IG2, "temperature": _IT, "t_ref": 0.0} | kw
+    return mi(a.pop("frequency"), a.pop("storage"), a.pop("loss"), a.pop("temperature"), **a)
+
+
+for _id, _kw, _kind, _name in [
+    ("frequency-non-monotone", {"frequency": _IF[[0, 2, 1, 3, 4, 5, 6, 7]]}, D, "non-monotone"),
+    ("frequency-duplicate", {"frequency": _IF[[0, 1, 1, 3, 4, 5, 6, 7]]}, D, "duplicate"),
+    ("frequency-zero", {"frequency": np.r_[0.0, _IF[1:]]}, D, "frequency"),
+    ("storage-negative", {"storage": -_IG1}, D, "storage"),
+    ("loss-nan", {"loss": np.r_[NAN, _IG2[1:]]}, D, "loss"),
+    ("loss-inf", {"loss": np.r_[INF, _IG2[1:]]}, D, "loss"),
+    ("temperature-nan", {"temperature": np.r_[NAN, _IT[1:]]}, D, "temperature"),
+    ("temperature-length", {"temperature": _IT[:7]}, D, "temperature"),
+    ("temperature-str", {"temperature": "hot"}, D, "temperature"),
+    (
+        "frequency-empty",
+        {"frequency": EMPTY, "storage": EMPTY, "loss": EMPTY, "temperature": EMPTY},
+        D,
+        "frequency",
+    ),
+    ("one-isotherm", {"temperature": np.zeros(8)}, I, "temperature"),
+    (
+        "isotherm-of-two-points",
+        {"temperature": np.r_[0.0, 0.0, 5.0, 5.0, 10.0, 10.0, 10.0, 10.0]},
+        I,
+        "frequency",
+    ),
+    ("isotherm-drifting", {"temperature": np.arange(8) * 0.9}, D, "temperature"),
+    ("t_ref-outside", {"t_ref": 20.0}, D, "t_ref"),
+    ("t_ref-nan", {"t_ref": NAN}, P, "t_ref"),
+    ("unit-unknown", {"unit": "kHz"}, P, "unit"),
+    ("modulus-unknown", {"modulus": "bulk"}, P, "modulus"),
+    ("vertical-unknown", {"vertical": "rouse"}, P, "vertical"),
+    ("vertical-true", {"vertical": True}, P, "vertical"),
+    ("shift_on-unknown", {"shift_on": "tan_delta"}, P, "shift_on"),
+    ("extrapolate-str", {"extrapolate": "yes"}, P, "extrapolate"),
+    ("temperature_tolerance-zero", {"temperature_tolerance": 0.0}, P, "temperature_tolerance"),
+    ("min_overlap-negative", {"min_overlap": -1.0}, P, "min_overlap"),
+    ("min_overlap-too-long", {"min_overlap": 5.0}, I, "min_overlap"),
+    ("merge_decades-negative", {"merge_decades": -0.1}, P, "merge_decades"),
+    ("shift-other-t_ref", {"shift": rt.WLF(8.86, 101.6, 20.0)}, D, "shift"),
+    ("shift-str", {"shift": "WLF"}, P, "shift"),
+]:
+    case("MasterCurve.from_isotherms", _id, functools.partial(_iso, **_kw), _kind, _name)
+
+_FT = np.array([-20.0, 0.0, 20.0, 40.0, 60.0])
+_FL = np.array([3.0, 1.2, 0.0, -1.0, -1.8])
+for _law in (rt.WLF, rt.Arrhenius):
+    _n = _law.__name__
+    for _id, _t, _l, _kw, _kind, _name in [
+        ("temperature-nan", np.r_[NAN, _FT[1:]], _FL, {}, D, "temperature"),
+        ("log_at-inf", _FT, np.r_[INF, _FL[1:]], {}, D, "log_at"),
+        ("lengths", _FT, _FL[:4], {}, D, "log_at"),
+        ("empty", EMPTY, EMPTY, {}, D, "temperature"),
+        ("one-temperature", _FT[2:3], _FL[2:3], {}, I, "temperature"),
+        ("t_ref-nan", _FT, _FL, {"t_ref": NAN}, P, "t_ref"),
+        ("t_ref-not-in-data", _FT, _FL + 0.5, {}, P, "t_ref"),
+        ("rising", _FT, -_FL, {}, rt.ConvergenceError, "not"),
+    ]:
+        case(f"{_n}.fit", _id, functools.partial(_law.fit, _t, _l, **_kw), _kind, _name)
+case(
+    "WLF.fit",
+    "linear-in-T",
+    lambda: rt.WLF.fit(_FT, -0.05 * (_FT - 20.0)),
+    rt.ConvergenceError,
+    "C2",
+)
+case("WLF.fit", "two-temperatures", lambda: rt.WLF.fit(_FT[1:4], _FL[1:4]), I, "temperature")
+
 # set_num_threads, example_path ---------------------------------------------------------------
 case("set_num_threads", "above-4096", lambda: rt.set_num_threads(4097), P, "num_threads")
 case("set_num_threads", "million", lambda: rt.set_num_threads(10**6), P, "num_threads")
@@ -1052,6 +1160,9 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "PowerSpectrum",
         "Summits",
         "MasterCurveValues",
+        "PronyFit",
+        "IsothermFit",
+        "ShiftFit",
         "EXAMPLES",
         "get_num_threads",
     }
@@ -1064,6 +1175,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         )
     } | {"Track.from_scan", "SelfAffine.from_descriptors", "SelfAffine.hdc", "SelfAffine.psd"}
     public |= {"MasterCurve.from_table", "MasterCurve.from_prony"}
+    public |= {"MasterCurve.fit_prony", "MasterCurve.from_isotherms", "WLF.fit", "Arrhenius.fit"}
     short = {"hdc": "height_difference_correlation"}
     covered = {short.get(c, c) for c in COVERED}
     assert public <= covered, f"no bad-input cases for {sorted(public - covered)}"
@@ -1417,6 +1529,10 @@ _X = np.linspace(0.0, 3.0, 20)
 _Y = np.minimum(_X, 2.0) * 1.5
 
 #: name → (call taking the array under test, the valid array it replaces)
+_NNLS_A = np.array([[1.0, 2.0, 0.5], [0.3, 1.0, 2.0], [2.0, 0.1, 1.0], [1.0, 1.0, 1.0]])
+_NNLS_B = np.array([1.0, -2.0, 3.0, 0.5])
+_TABLE_KERNEL = _core.MasterCurveKernel.table(_PW, _PG1, _PG2, False, 0.0)
+
 CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     "hdc_all": (lambda a: _core.hdc_all(a, 3), Z2),
     "hdc_at": (lambda a: _core.hdc_at(a, _LAGS), Z2),
@@ -1437,6 +1553,19 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     "fit_broken_line.y": (lambda a: _core.fit_broken_line(_X, a, np.ones(20), True), _Y),
     "fit_broken_line.w": (lambda a: _core.fit_broken_line(_X, _Y, a, True), np.ones(20)),
     "spectrum_hdc": (lambda a: _core.spectrum_hdc(2.3, 1e-3, 4e-3, a, "eq9"), _CZ_LAG),
+    "nnls.a": (lambda a: _core.nnls(a, _NNLS_B), _NNLS_A),
+    "nnls.b": (lambda a: _core.nnls(_NNLS_A, a), _NNLS_B),
+    "fit_wlf.temperature": (lambda a: _core.fit_wlf(a, _FL, 20.0), _FT),
+    "fit_wlf.log_at": (lambda a: _core.fit_wlf(_FT, a, 20.0), _FL),
+    "fit_arrhenius.temperature": (lambda a: _core.fit_arrhenius(a, _FL, 20.0), _FT),
+    "fit_arrhenius.log_at": (lambda a: _core.fit_arrhenius(_FT, a, 20.0), _FL),
+    "shift_isotherms.omega": (lambda a: _core.shift_isotherms(a, _IG1, _IG2, _IT, 0.0), _IF),
+    "shift_isotherms.storage": (lambda a: _core.shift_isotherms(_IF, a, _IG2, _IT, 0.0), _IG1),
+    "shift_isotherms.loss": (lambda a: _core.shift_isotherms(_IF, _IG1, a, _IT, 0.0), _IG2),
+    "shift_isotherms.temperature": (
+        lambda a: _core.shift_isotherms(_IF, _IG1, _IG2, a, 0.0),
+        _IT,
+    ),
 }
 
 #: How an array can be wrong for a compiled function.
@@ -1561,6 +1690,26 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "tail_integral-beta-below-1": lambda: _core.tail_integral(0.5, 1.0),
     "tail_integral-a-negative": lambda: _core.tail_integral(2.0, -1.0),
     "tail_integral-method-unknown": lambda: _core.tail_integral(2.0, 1.0, "magic"),
+    "fit_prony_table-terms_per_decade-nan": lambda: _core.fit_prony_table(_TABLE_KERNEL, NAN),
+    "fit_prony_table-terms_per_decade-zero": lambda: _core.fit_prony_table(_TABLE_KERNEL, 0.0),
+    "fit_prony_table-curve-prony": lambda: _core.fit_prony_table(
+        _core.MasterCurveKernel.prony(1e6, np.ones(1), np.ones(1), 0.0)
+    ),
+    "fit_wlf-t_ref-nan": lambda: _core.fit_wlf(_FT, _FL, NAN),
+    "fit_arrhenius-t_ref-inf": lambda: _core.fit_arrhenius(_FT, _FL, INF),
+    "shift_isotherms-vertical-unknown": lambda: _core.shift_isotherms(
+        _IF, _IG1, _IG2, _IT, 0.0, "rouse"
+    ),
+    "shift_isotherms-shift_on-unknown": lambda: _core.shift_isotherms(
+        _IF, _IG1, _IG2, _IT, 0.0, "none", "x"
+    ),
+    "shift_isotherms-temperature_tolerance-nan": lambda: _core.shift_isotherms(
+        _IF, _IG1, _IG2, _IT, 0.0, "none", "storage", NAN
+    ),
+    "shift_isotherms-merge_decades-inf": lambda: _core.shift_isotherms(
+        _IF, _IG1, _IG2, _IT, 0.0, "none", "storage", None, None, INF
+    ),
+    "shift_isotherms-t_ref-nan": lambda: _core.shift_isotherms(_IF, _IG1, _IG2, _IT, NAN),
     "set_num_threads-negative": lambda: _core.set_num_threads(-1),
     "set_num_threads-huge": lambda: _core.set_num_threads(2**64),
 }

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InvalidParameterError
+from rubbertrac_rs._core import InsufficientDataError, InvalidParameterError
 from rubbertrac_rs._validation import as_float_array, finite, positive
 from rubbertrac_rs.material._shift import ShiftTable, as_shift
 
@@ -154,6 +154,9 @@ def fit_prony(
         if t_ref is None:
             raise InvalidParameterError("t_ref is required with a frequency array")
         curve = cls.from_table(frequency, storage, loss, t_ref=t_ref, unit=unit, modulus=modulus)
+        n = np.size(frequency)
+        if n < 3:
+            raise InsufficientDataError(f"frequency: {n} points; a Prony fit needs at least 3")
         tr, s = curve.t_ref, as_shift(shift)
     g_inf, g, tau, grid, rs, ms, rl, ml, it, n = _core.fit_prony_table(curve._kernel, tpd)
     out = cls.from_prony(g_inf, g, tau, t_ref=tr, shift=s)

@@ -165,8 +165,8 @@ class WLF(_ShiftBase):
     c1: float
     c2: float
     t_ref: float
-    #: How the law was fitted (:meth:`fit`), else None.
-    fit: ShiftFit | None = field(default=None, init=False, repr=False, compare=False)
+    #: How the law was fitted, if it came from :meth:`fit` (else None).
+    fitted: ShiftFit | None = field(default=None, init=False, repr=False, compare=False)
     _kernel: _core.ShiftFunction = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -200,7 +200,7 @@ class WLF(_ShiftBase):
         is eliminated in closed form (variable projection, Golub & Pereyra, SIAM J. Numer.
         Anal. 10 (1973) 413); C₂ is found by a log-spaced scan and Brent's method over
         C₂ > max(0, T_ref − min T) (every data temperature above the singularity). The
-        result's ``.fit`` (:class:`ShiftFit`) holds C₁, C₂, their standard errors and the
+        result's ``.fitted`` (:class:`ShiftFit`) holds C₁, C₂, their standard errors and the
         residuals.
 
         Parameters
@@ -223,7 +223,7 @@ class WLF(_ShiftBase):
         t, la, tr = _fit_data(temperature, log_at, t_ref)
         out = _core.fit_wlf(t, la, tr)
         law = cls(out[0][0], out[0][1], tr)
-        object.__setattr__(law, "fit", _shift_fit(("c1", "c2"), out, t, la))
+        object.__setattr__(law, "fitted", _shift_fit(("c1", "c2"), out, t, la))
         return law
 
 
@@ -253,8 +253,8 @@ class Arrhenius(_ShiftBase):
 
     activation_energy: float
     t_ref: float
-    #: How the law was fitted (:meth:`fit`), else None.
-    fit: ShiftFit | None = field(default=None, init=False, repr=False, compare=False)
+    #: How the law was fitted, if it came from :meth:`fit` (else None).
+    fitted: ShiftFit | None = field(default=None, init=False, repr=False, compare=False)
     _kernel: _core.ShiftFunction = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -279,7 +279,7 @@ class Arrhenius(_ShiftBase):
 
         With T_ref fixed the law is linear in E_a: E_a = Σ x y / Σ x², x = (1/T − 1/T_ref)
         /(R ln 10) in kelvin, standard error √(s²/Σx²), s² = SSE/(n − 1). The result's
-        ``.fit`` (:class:`ShiftFit`) holds E_a (J/mol), its standard error and the residuals.
+        ``.fitted`` (:class:`ShiftFit`) holds E_a (J/mol), its standard error and the residuals.
 
         Parameters
         ----------
@@ -296,7 +296,7 @@ class Arrhenius(_ShiftBase):
         t, la, tr = _fit_data(temperature, log_at, t_ref)
         out = _core.fit_arrhenius(t, la, tr)
         law = cls(out[0][0], tr)
-        object.__setattr__(law, "fit", _shift_fit(("activation_energy",), out, t, la))
+        object.__setattr__(law, "fitted", _shift_fit(("activation_energy",), out, t, la))
         return law
 
 

@@ -385,7 +385,7 @@ pub fn fit_wlf(t: &[f64], log_at: &[f64], t_ref: f64) -> Result<LawFit> {
             ),
         });
     }
-    if !(c1 > 0.0) {
+    if c1.is_nan() || c1 <= 0.0 {
         return Err(Error::NoConvergence {
             method: "WLF fit",
             reason: format!("the least-squares C1 = {c1} is not > 0: log10 a_T does not fall with T"),
@@ -428,7 +428,7 @@ pub fn fit_arrhenius(t: &[f64], log_at: &[f64], t_ref: f64) -> Result<LawFit> {
     let sxx: f64 = x.iter().map(|v| v * v).sum();
     let sxy: f64 = x.iter().zip(log_at).map(|(a, b)| a * b).sum();
     let ea = sxy / sxx;
-    if !(ea > 0.0) {
+    if ea.is_nan() || ea <= 0.0 {
         return Err(Error::NoConvergence {
             method: "Arrhenius fit",
             reason: format!(

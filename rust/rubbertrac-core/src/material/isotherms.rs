@@ -236,7 +236,7 @@ fn pair_shift(
     let (alo, ahi) = a.range();
     let (blo, bhi) = b.range();
     let (lo, hi) = (alo - bhi + min_overlap, ahi - blo - min_overlap);
-    if !(hi >= lo) {
+    if hi.is_nan() || lo.is_nan() || hi < lo {
         return Err(Error::insufficient(
             "frequency",
             format!(
