@@ -114,7 +114,7 @@ def test_vertical_shifts_temperature_and_fitted() -> None:
     bt = np.array([0.05, -0.03, 0.02, 0.0, 0.04, -0.02, 0.03, 0.01])
     f, gp, gpp, t = sweep(TEMPS, _WLF.log_at(TEMPS), log_bt=bt)
     c = rt.MasterCurve.from_isotherms(f, gp, gpp, t, t_ref=20.0, vertical="fit")
-    assert c.fit is not None and c.fit.vertical == "fit"
+    assert c.fit is not None and c.fit.vertical == "fit" and c.fit.shift_on == "tan_delta"
     np.testing.assert_allclose(c.fit.log10_bt, bt, atol=0.01)
     np.testing.assert_allclose(c.fit.log10_at, _WLF.log_at(TEMPS), atol=0.02)
 
@@ -323,3 +323,10 @@ def test_wlf_and_arrhenius_fits_of_the_pyvisco_shifts(data_dir: Path) -> None:
     # ours and the reference agree on the glassy activation energy within 5 %
     ea = [results[k]["T<=10 Arrhenius (Ea kJ/mol, stderr, rms)"][0] for k in ("ours", "ref")]
     assert ea[0] == pytest.approx(ea[1], rel=0.05)
+
+
+def test_the_bundled_sweep_is_an_example(data_dir: Path) -> None:
+    assert rt.example_path("pyvisco-raw") == data_dir / "pyvisco" / "freq_user_raw.csv"
+    assert rt.example_path("pyvisco-master").is_file()
+    assert (data_dir / "pyvisco" / "freq_raw__shift_factors.csv").is_file()
+    assert (data_dir / "pyvisco" / "LICENSE").is_file()

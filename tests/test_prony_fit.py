@@ -234,6 +234,27 @@ def test_prony_fit_of_the_pyvisco_master_curve(data_dir: Path) -> None:
     assert nodes["max_storage"] < 0.60 and nodes["max_loss"] < 0.34
     assert alone["storage"] < 0.02 and alone["loss"] < 0.04
     assert np.median(kk) < 0.75  # E″ above what E′ implies: the cause, shown independently
+    # the same problem solved by SciPy: the table sampled log-uniformly at 20 per decade
+    # (ends included), relative rows of G′ and G″, columns scaled, scipy.optimize.nnls
+    table = rt.MasterCurve.from_table(f, e1, e2, t_ref=-5.0, modulus="tensile")
+    lo, hi = np.log10(table.omega_range or (1.0, 1.0))
+    n = int(np.ceil((hi - lo) * 20.0))
+    ws = 10.0 ** (lo + (hi - lo) * np.arange(n + 1) / n)
+    ws[-1] = 10.0**hi
+    sp, sl = table.storage(ws, -5.0), table.loss(ws, -5.0)
+    xs = np.multiply.outer(ws, fit.tau_grid)
+    a = np.vstack(
+        [
+            np.hstack([np.ones((ws.size, 1)), xs**2 / (1 + xs**2)]) / sp[:, None],
+            np.hstack([np.zeros((ws.size, 1)), xs / (1 + xs**2)]) / sl[:, None],
+        ]
+    )
+    scale = np.linalg.norm(a, axis=0)
+    coef = scipy_nnls(a / scale, np.ones(a.shape[0]))[0] / scale
+    res = a @ coef - 1.0
+    assert fit.n_points == ws.size
+    assert fit.rms_storage == pytest.approx(np.sqrt(np.mean(res[: ws.size] ** 2)), rel=1e-6)
+    assert fit.rms_loss == pytest.approx(np.sqrt(np.mean(res[ws.size :] ** 2)), rel=1e-6)
     # every term non-negative, the series evaluates like the NumPy formula
     assert fit.g_inf >= 0 and np.all(fit.g_i > 0)
     want = prony_numpy(fit.g_inf, fit.g_i, fit.tau_i, w)

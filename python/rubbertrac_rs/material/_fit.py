@@ -79,9 +79,10 @@ class IsothermFit:
     log10_bt : ndarray of float64
         Vertical shift log10 b_T (0 for ``vertical="none"``): the moduli were divided by b_T.
     mismatch : ndarray of float64
-        RMS mismatch, in decades of G′ and G″ together, of each isotherm against its neighbour
-        towards the anchor at the shift found (0 for the anchor): about 0.01 for good
-        superposition (2 %); values well above flag a thermorheologically complex region.
+        RMS mismatch, in decades of the superposed quantity (``shift_on``; tan δ with
+        ``vertical="fit"``), of each isotherm against its neighbour towards the anchor at the
+        shift found (0 for the anchor): below 0.01 (2 %) for good superposition; values well
+        above flag noise or a thermorheologically complex region.
     overlap : ndarray of float64
         Overlap in decades of ω with that neighbour (0 for the anchor).
     counts : tuple of int
@@ -90,6 +91,8 @@ class IsothermFit:
         Temperature of the isotherm nearest T_ref, from which the shifts were built outward.
     vertical : str
         ``"none"``, ``"temperature"`` or ``"fit"``.
+    shift_on : str
+        ``"storage"``, ``"loss"``, ``"both"`` or, with ``vertical="fit"``, ``"tan_delta"``.
     fitted : bool
         True if the horizontal shifts were fitted; False if taken from ``shift=``.
     merged : ndarray of int
@@ -104,6 +107,7 @@ class IsothermFit:
     counts: tuple[int, ...]
     anchor_temperature: float
     vertical: str
+    shift_on: str
     fitted: bool
     merged: NDArray[np.int64]
 
@@ -251,6 +255,16 @@ def from_isotherms(
     m.flags.writeable = False
     out.shift_factors = factors
     out.fit = IsothermFit(
-        temps, log_at, log_bt, mis, ovl, tuple(counts), float(temps[anchor]), vert, s is None, m
+        temps,
+        log_at,
+        log_bt,
+        mis,
+        ovl,
+        tuple(counts),
+        float(temps[anchor]),
+        vert,
+        "tan_delta" if vert == "fit" else shift_on,
+        s is None,
+        m,
     )
     return out

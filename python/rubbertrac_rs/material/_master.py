@@ -347,15 +347,18 @@ class MasterCurve:
            of its points'.
         2. The isotherm nearest ``t_ref`` is the anchor; every other isotherm is shifted
            against its neighbour towards the anchor, outward: the shift δ (decades of ω)
-           minimises the mean squared mismatch of log G′ and log G″ over the overlap, each
-           curve's points against the other's log–log PCHIP interpolant, both ways, with at
-           least ``min_overlap`` decades of overlap (scan in 0.01-decade steps, then Brent).
-           This is pairwise least-squares superposition (Ferry, *Viscoelastic Properties of
-           Polymers*, 3rd ed. 1980, ch. 11; cf. the closed-form CFS criterion of Gergesova
-           et al., J. Rheol. 55 (2011) 1). G″ carries the shift where G′ is flat (glassy).
+           minimises the mean squared mismatch of log G′ (``shift_on="storage"``, default),
+           log G″ or both over the overlap, each curve's points against the other's log–log
+           PCHIP interpolant, both ways, with at least ``min_overlap`` decades of overlap (scan
+           in 0.01-decade steps, then Brent). This is pairwise least-squares superposition
+           (Ferry, *Viscoelastic Properties of Polymers*, 3rd ed. 1980, ch. 11; cf. the
+           closed-form CFS criterion of Gergesova et al., J. Rheol. 55 (2011) 1). G′ is the
+           usual choice: below T_g, G″ often carries a secondary relaxation that does not
+           shift with the main one.
         3. ``vertical``: False/"none" (b_T = 1); "temperature": b_T = T/T_ref in kelvin
            (entropic elasticity at constant density, Ferry's Tρ/T_ref ρ_ref), applied before
-           matching; "fit": b_T fitted pairwise with δ (mean log mismatch).
+           matching; "fit": δ then superposes log tan δ (which b_T does not change) and
+           log b_T is the mean log mismatch of G′ and G″ at δ.
         4. The anchor-relative shifts are tabulated over the isotherm temperatures and
            referred to ``t_ref`` by PCHIP interpolation, so ``t_ref`` may lie between
            isotherms (never outside them).
@@ -381,6 +384,8 @@ class MasterCurve:
             ``"tensile"``: E = 3G (incompressible rubber).
         vertical : False, "none", "temperature" or "fit"
             Vertical shift, see 3.
+        shift_on : {"storage", "loss", "both"}
+            What the horizontal shift superposes, see 2 (ignored with ``vertical="fit"``).
         shift : WLF, Arrhenius, ShiftTable, (T, log10_aT) or None
             None: the horizontal shifts are fitted and the curve's shift function is the
             table of them (``.shift_factors``). Given (referred to ``t_ref``): the isotherms
@@ -412,7 +417,7 @@ class MasterCurve:
             A single isotherm; an isotherm of fewer than 3 points; isotherms too short for
             ``min_overlap``.
         InvalidParameterError
-            Unknown ``unit``, ``modulus`` or ``vertical``; bad tolerances.
+            Unknown ``unit``, ``modulus``, ``vertical`` or ``shift_on``; bad tolerances.
         """
         return _fit.from_isotherms(
             cls,

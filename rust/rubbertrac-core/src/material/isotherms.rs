@@ -10,11 +10,11 @@
 //!    frequencies must be strictly monotone in the order given.
 //! 2. **Pairwise shifts, outward from T_ref.** The isotherm nearest T_ref is the anchor; each
 //!    other isotherm B is shifted against its neighbour A on the side of the anchor, already
-//!    placed: the horizontal shift δ (decades) minimises the mean squared mismatch of log G′ and
-//!    log G″ over the overlap,
+//!    placed: the horizontal shift δ (decades) minimises the mean squared mismatch over the
+//!    overlap of the logarithm of the quantity chosen by [`Criterion`] (G′, G″ or both),
 //!
 //!    ```text
-//!    M(δ) = mean over the overlap of (log G_B(x − δ) − log G_A(x))²  for G = G′ and G″,
+//!    M(δ) = mean over the overlap of (log G_B(x − δ) − log G_A(x))²,
 //!    ```
 //!
 //!    each curve's own points compared with the other's log–log PCHIP interpolant (both ways:
@@ -25,12 +25,15 @@
 //!    literature (J. D. Ferry, *Viscoelastic Properties of Polymers*, 3rd ed., Wiley 1980,
 //!    ch. 11; a closed-form overlap criterion of the same kind is M. Gergesova, B. Zupančič,
 //!    I. Saprunov & I. Emri, "The closed form t-T-P shifting (CFS) algorithm", J. Rheol. 55
-//!    (2011) 1–16); pyvisco instead fits power laws to E′ alone. Using G″ as well matters in the
-//!    glassy region, where G′ is nearly flat and G″ carries the shift.
+//!    (2011) 1–16); pyvisco fits power laws to E′ alone and intersects them. Superposing G′
+//!    alone is the usual choice: below T_g, G″ often carries a secondary relaxation that does
+//!    not shift with the main one (the shared pyvisco sweep: its glassy E″ isotherms coincide
+//!    unshifted while E′ needs two decades per 7.5 K).
 //! 3. **Vertical shift** ([`Vertical`]): none; the Rouse/entropic factor b_T = T/T_ref (kelvin,
 //!    density taken constant: Ferry ch. 11, b_T = Tρ/(T_ref ρ_ref)), applied before the
-//!    horizontal matching; or fitted per pair together with δ (the mean log mismatch, in
-//!    closed form at each δ).
+//!    horizontal matching; or fitted: then δ superposes log tan δ = log G″ − log G′, which no
+//!    vertical factor changes (fitting both on G′ is degenerate where log G′ is straight in
+//!    log ω), and log b_T is the mean residual of log G′ and log G″ at that δ.
 //! 4. **Reference.** The anchor-relative shifts are tabulated over the isotherm temperatures
 //!    and referred to T_ref by PCHIP interpolation ([`Shift::with_reference`]): T_ref must lie
 //!    within the isotherms' temperatures, and need not be one of them.
