@@ -137,10 +137,12 @@ def test_fit_approximates_a_broad_spectrum_off_the_grid_to_a_fraction_of_a_perce
     c = rt.MasterCurve.fit_prony(w, gp, gpp, t_ref=0.0, unit="rad/s")
     f = c.fit
     assert f is not None and f.terms_per_decade == 2.0
+    assert f.rms_storage < 1e-2 and f.rms_loss < 1e-2, (f.rms_storage, f.rms_loss)
     assert f.max_storage < 5e-2 and f.max_loss < 5e-2, (f.max_storage, f.max_loss)
-    # the reported errors are those of the returned curve at the fitted points
-    got = c.loss(w, 0.0) / gpp - 1.0
-    assert np.abs(got).max() <= f.max_loss * (1 + 1e-6) + 1e-6
+    # at the table's own 40-per-decade points the error is the one reported at the 20-per-
+    # decade samples, to the sampling
+    err = np.sqrt(np.mean((c.loss(w, 0.0) / gpp - 1.0) ** 2))
+    assert err == pytest.approx(f.rms_loss, rel=0.2, abs=1e-4)
 
 
 def test_fit_of_a_curve_equals_the_fit_of_its_arrays_and_keeps_its_shift() -> None:
