@@ -2,6 +2,10 @@
 the Payne effect (Kraus) and a built-in representative compound."""
 
 from rubbertrac_rs.material._compound import representative_compound
+from rubbertrac_rs.material._fit import (
+    IsothermFit,
+    PronyFit,
+)
 from rubbertrac_rs.material._io import DmaData, DmaFormatError, load_dma, load_shift_factors
 from rubbertrac_rs.material._master import (
     MasterCurve,
@@ -11,6 +15,7 @@ from rubbertrac_rs.material._payne import Kraus, KrausFit
 from rubbertrac_rs.material._shift import (
     WLF,
     Arrhenius,
+    ShiftFit,
     ShiftTable,
 )
 
@@ -20,8 +25,11 @@ __all__ = [
     "DmaFormatError",
     "Kraus",
     "KrausFit",
+    "IsothermFit",
     "MasterCurve",
     "MasterCurveValues",
+    "PronyFit",
+    "ShiftFit",
     "ShiftTable",
     "WLF",
     "load_dma",
