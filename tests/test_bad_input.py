@@ -1007,6 +1007,8 @@ for _id, _args, _kw, _kind, _name in [
     ("terms_per_decade-nan", (_PW, _PG1, _PG2), {"terms_per_decade": NAN}, P, "terms_per_decade"),
     ("terms_per_decade-11", (_PW, _PG1, _PG2), {"terms_per_decade": 11.0}, P, "terms_per_decade"),
     ("terms_per_decade-str", (_PW, _PG1, _PG2), {"terms_per_decade": "2"}, P, "terms_per_decade"),
+    ("loss_weight-negative", (_PW, _PG1, _PG2), {"loss_weight": -1.0}, P, "loss_weight"),
+    ("loss_weight-nan", (_PW, _PG1, _PG2), {"loss_weight": NAN}, P, "loss_weight"),
     ("frequency-non-monotone", (_PW[[0, 2, 1, 3, 4, 5, 6]], _PG1, _PG2), {}, D, "frequency"),
     ("frequency-duplicate", (_PW[[0, 1, 1, 3, 4, 5, 6]], _PG1, _PG2), {}, D, "duplicate"),
     ("frequency-nan", (np.r_[NAN, _PW[1:]], _PG1, _PG2), {}, D, "frequency"),
@@ -1692,6 +1694,7 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "tail_integral-method-unknown": lambda: _core.tail_integral(2.0, 1.0, "magic"),
     "fit_prony_table-terms_per_decade-nan": lambda: _core.fit_prony_table(_TABLE_KERNEL, NAN),
     "fit_prony_table-terms_per_decade-zero": lambda: _core.fit_prony_table(_TABLE_KERNEL, 0.0),
+    "fit_prony_table-loss_weight-negative": lambda: _core.fit_prony_table(_TABLE_KERNEL, 2.0, -1.0),
     "fit_prony_table-curve-prony": lambda: _core.fit_prony_table(
         _core.MasterCurveKernel.prony(1e6, np.ones(1), np.ones(1), 0.0)
     ),

@@ -257,6 +257,16 @@ def test_prony_fit_of_the_pyvisco_master_curve(data_dir: Path) -> None:
     assert fit.n_points == ws.size
     assert fit.rms_storage == pytest.approx(np.sqrt(np.mean(res[: ws.size] ** 2)), rel=1e-6)
     assert fit.rms_loss == pytest.approx(np.sqrt(np.mean(res[ws.size :] ** 2)), rel=1e-6)
+    # loss_weight = 0 fits G′ alone: the G′ rows of the same problem, in SciPy
+    g_only = rt.MasterCurve.fit_prony(f, e1, e2, t_ref=-5.0, modulus="tensile", loss_weight=0.0)
+    assert g_only.fit is not None and g_only.fit.loss_weight == 0.0
+    top = a[: ws.size] / np.linalg.norm(a[: ws.size], axis=0)
+    res0 = top @ scipy_nnls(top, np.ones(ws.size))[0] - 1.0
+    assert g_only.fit.rms_storage == pytest.approx(np.sqrt(np.mean(res0**2)), rel=1e-6)
+    assert g_only.fit.rms_storage < 0.02 < 0.3 < g_only.fit.rms_loss
+    # and weighting G″ up trades G′ error for G″ error
+    g2 = rt.MasterCurve.fit_prony(f, e1, e2, t_ref=-5.0, modulus="tensile", loss_weight=3.0).fit
+    assert g2 is not None and g2.rms_loss < fit.rms_loss and g2.rms_storage > fit.rms_storage
     # every term non-negative, the series evaluates like the NumPy formula
     assert fit.g_inf >= 0 and np.all(fit.g_i > 0)
     want = prony_numpy(fit.g_inf, fit.g_i, fit.tau_i, w)
@@ -278,6 +288,8 @@ _G1, _G2 = 1e6 * _W**0.2, 1e5 * _W**0.1
         ({"terms_per_decade": 0.0}, P, "terms_per_decade"),
         ({"terms_per_decade": 11.0}, P, "terms_per_decade"),
         ({"terms_per_decade": np.nan}, P, "terms_per_decade"),
+        ({"loss_weight": -1.0}, P, "loss_weight"),
+        ({"loss_weight": np.inf}, P, "loss_weight"),
         ({"t_ref": None}, P, "t_ref"),
         ({"storage": None}, P, "storage"),
         ({"loss": -_G2}, D, "loss"),

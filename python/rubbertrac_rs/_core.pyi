@@ -154,7 +154,7 @@ def nnls(
 # (g_inf, g_i, tau_i, tau grid, rms G', max G', rms G'', max G'', NNLS passes, points) of a
 # table curve
 def fit_prony_table(
-    curve: MasterCurveKernel, terms_per_decade: float | None = None
+    curve: MasterCurveKernel, terms_per_decade: float | None = None, loss_weight: float = 1.0
 ) -> tuple[
     float,
     NDArray[np.float64],

@@ -41,6 +41,8 @@ class PronyFit:
         The candidate relaxation times (s), log-spaced from 1/ω_max to 1/ω_min.
     terms_per_decade : float
         Candidates per decade.
+    loss_weight : float
+        Weight of the G″ equations against the G′ ones.
     rms_storage, max_storage : float
         RMS and largest |G′_fit/G′ − 1|.
     rms_loss, max_loss : float
@@ -56,6 +58,7 @@ class PronyFit:
     tau_i: NDArray[np.float64]
     tau_grid: NDArray[np.float64]
     terms_per_decade: float
+    loss_weight: float
     rms_storage: float
     max_storage: float
     rms_loss: float
@@ -130,9 +133,11 @@ def fit_prony(
     modulus: str,
     shift: Any,
     terms_per_decade: float,
+    loss_weight: float,
 ) -> MasterCurve:
     """See :meth:`MasterCurve.fit_prony`."""
     tpd = positive("terms_per_decade", terms_per_decade)
+    lw = finite("loss_weight", loss_weight)
     if isinstance(frequency, cls):
         curve = frequency
         if storage is not None or loss is not None:
@@ -162,11 +167,11 @@ def fit_prony(
         if n < 3:
             raise InsufficientDataError(f"frequency: {n} points; a Prony fit needs at least 3")
         tr, s = curve.t_ref, as_shift(shift)
-    g_inf, g, tau, grid, rs, ms, rl, ml, it, n = _core.fit_prony_table(curve._kernel, tpd)
+    g_inf, g, tau, grid, rs, ms, rl, ml, it, n = _core.fit_prony_table(curve._kernel, tpd, lw)
     out = cls.from_prony(g_inf, g, tau, t_ref=tr, shift=s)
     for a in (g, tau, grid):
         a.flags.writeable = False
-    out.fit = PronyFit(g_inf, g, tau, grid, tpd, rs, ms, rl, ml, n, it)
+    out.fit = PronyFit(g_inf, g, tau, grid, tpd, lw, rs, ms, rl, ml, n, it)
     return out
 
 

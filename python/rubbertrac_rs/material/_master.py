@@ -254,6 +254,7 @@ class MasterCurve:
         modulus: str = "shear",
         shift: Any = None,
         terms_per_decade: float = 2.0,
+        loss_weight: float = 1.0,
     ) -> MasterCurve:
         r"""A Prony series (generalised Maxwell model) fitted to a table by non-negative least
         squares; the fit and its error are in ``.fit`` (:class:`PronyFit`).
@@ -264,9 +265,10 @@ class MasterCurve:
         .. math::
 
             \sum_k \left(\frac{G'_\mathrm{fit}(\omega_k)}{G'_k} - 1\right)^2
-                  + \left(\frac{G''_\mathrm{fit}(\omega_k)}{G''_k} - 1\right)^2
+                  + w^2 \left(\frac{G''_\mathrm{fit}(\omega_k)}{G''_k} - 1\right)^2
 
-        (relative errors, the first-order form of a fit in log G; G′ and G″ weigh the same),
+        (relative errors, the first-order form of a fit in log G; w = ``loss_weight``, 1 by
+        default: G′ and G″ weigh the same),
         solved by the Lawson–Hanson active-set NNLS in Rust. The points ω_k are the table's
         log–log interpolant (:meth:`from_table`) sampled log-uniformly at 20 per decade over
         its measured range, so every decade weighs the same however densely it was measured.
@@ -294,6 +296,11 @@ class MasterCurve:
         terms_per_decade : float
             Candidate relaxation times per decade, in (0, 10]; default 2 (1 leaves a ripple of
             a few per cent in G″).
+        loss_weight : float
+            w ≥ 0, the weight of the G″ equations against the G′ ones. A measured table whose
+            G′ and G″ are not Kramers–Kronig consistent (noise, a poor superposition) cannot
+            be matched by any Prony series in both; w < 1 favours G′, w > 1 G″ (for friction,
+            which rests on G″ and J″), w = 0 fits G′ alone.
 
         Returns
         -------
@@ -303,8 +310,9 @@ class MasterCurve:
         Raises
         ------
         InvalidDataError, InsufficientDataError, InvalidParameterError
-            As :meth:`from_table` for the table; ``terms_per_decade`` not in (0, 10]; a curve
-            that is not a table; fewer than 3 frequencies.
+            As :meth:`from_table` for the table; ``terms_per_decade`` not in (0, 10];
+            ``loss_weight`` not finite and ≥ 0; a curve that is not a table; fewer than 3
+            frequencies.
         """
         return _fit.fit_prony(
             cls,
@@ -316,6 +324,7 @@ class MasterCurve:
             modulus=modulus,
             shift=shift,
             terms_per_decade=terms_per_decade,
+            loss_weight=loss_weight,
         )
 
     @classmethod

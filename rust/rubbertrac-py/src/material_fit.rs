@@ -55,17 +55,18 @@ fn nnls<'py>(
 
 /// A Prony series fitted by NNLS to a table master curve (sampled log-uniformly).
 #[pyfunction]
-#[pyo3(signature = (curve, terms_per_decade=None))]
+#[pyo3(signature = (curve, terms_per_decade=None, loss_weight=1.0))]
 fn fit_prony_table<'py>(
     py: Python<'py>,
     curve: PyRef<'py, MasterCurveKernel>,
     terms_per_decade: Option<f64>,
+    loss_weight: f64,
 ) -> PyResult<PronyTuple<'py>> {
     let Source::Table(t) = curve.inner.source() else {
         return Err(InvalidParameterError::new_err("curve: a table master curve is required"));
     };
     let tpd = terms_per_decade.unwrap_or(PRONY_FIT_TERMS_PER_DECADE);
-    let f = py.detach(|| fit::fit_prony_table(t, tpd)).map_err(to_py)?;
+    let f = py.detach(|| fit::fit_prony_table(t, tpd, loss_weight)).map_err(to_py)?;
     Ok((
         f.prony.g_inf(),
         f.prony.g().to_vec().into_pyarray(py),

@@ -200,16 +200,27 @@ pub fn prony_tau_grid(omega_min: f64, omega_max: f64, terms_per_decade: f64) -> 
 /// [`prony_tau_grid`], and G∞, g_i ≥ 0 minimising the relative squared errors
 ///
 /// ```text
-/// Σ_k (G′_fit(ω_k)/G′_k − 1)² + (G″_fit(ω_k)/G″_k − 1)²
+/// Σ_k (G′_fit(ω_k)/G′_k − 1)² + w² (G″_fit(ω_k)/G″_k − 1)²
 /// ```
 ///
-/// (equal weight to G′ and G″ and to every point, the first-order form of a fit in log G),
+/// (w = `loss_weight`, 1: equal weight to G′ and G″; equal weight to every point; the
+/// first-order form of a fit in log G),
 /// a linear problem with non-negativity constraints solved by [`nnls`] (its columns scaled to
 /// unit norm: NNLS is invariant to positive column scaling, the SVD better conditioned).
 ///
 /// Errors: fewer than 3 points, lengths that differ, frequencies or moduli not finite and > 0,
-/// `terms_per_decade` not in (0, 10], a fit in which every modulus is 0.
-pub fn fit_prony(omega: &[f64], storage: &[f64], loss: &[f64], terms_per_decade: f64) -> Result<PronyFit> {
+/// `terms_per_decade` not in (0, 10], `loss_weight` not finite and ≥ 0, a fit in which every
+/// modulus is 0.
+pub fn fit_prony(
+    omega: &[f64],
+    storage: &[f64],
+    loss: &[f64],
+    terms_per_decade: f64,
+    loss_weight: f64,
+) -> Result<PronyFit> {
+    if !(loss_weight.is_finite() && loss_weight >= 0.0) {
+        return Err(Error::parameter("loss_weight", loss_weight, "finite and >= 0"));
+    }
     let n = omega.len();
     for (name, v) in [("storage", storage), ("loss", loss)] {
         if v.len() != n {
@@ -236,7 +247,7 @@ pub fn fit_prony(omega: &[f64], storage: &[f64], loss: &[f64], terms_per_decade:
             let x = omega[k] * t;
             let d = 1.0 / (1.0 + x * x);
             a[(k, i + 1)] = x * x * d / storage[k];
-            a[(n + k, i + 1)] = x * d / loss[k];
+            a[(n + k, i + 1)] = loss_weight * x * d / loss[k];
         }
     }
     let scale: Vec<f64> = (0..cols).map(|j| a.column(j).norm()).collect();
@@ -245,7 +256,7 @@ pub fn fit_prony(omega: &[f64], storage: &[f64], loss: &[f64], terms_per_decade:
             a.column_mut(j).scale_mut(1.0 / s);
         }
     }
-    let b = DVector::<f64>::from_element(2 * n, 1.0);
+    let b = DVector::<f64>::from_fn(2 * n, |r, _| if r < n { 1.0 } else { loss_weight });
     let sol = nnls(&a, &b)?;
     let coef: Vec<f64> = sol.x.iter().zip(&scale).map(|(y, s)| if *s > 0.0 { y / s } else { 0.0 }).collect();
     let (g, t): (Vec<f64>, Vec<f64>) =
@@ -278,7 +289,7 @@ pub fn fit_prony(omega: &[f64], storage: &[f64], loss: &[f64], terms_per_decade:
 /// [`fit_prony`] to a tabulated master curve, sampled log-uniformly at
 /// [`PRONY_FIT_SAMPLES_PER_DECADE`] points per decade over its measured range (ends included),
 /// so that every decade weighs the same however densely it was measured.
-pub fn fit_prony_table(curve: &TableCurve, terms_per_decade: f64) -> Result<PronyFit> {
+pub fn fit_prony_table(curve: &TableCurve, terms_per_decade: f64, loss_weight: f64) -> Result<PronyFit> {
     let (lo, hi) = curve.log_omega_range();
     let n = (((hi - lo) * PRONY_FIT_SAMPLES_PER_DECADE).ceil() as usize).max(2);
     let (mut w, mut a, mut b) =
@@ -290,7 +301,7 @@ pub fn fit_prony_table(curve: &TableCurve, terms_per_decade: f64) -> Result<Pron
         a.push(gp);
         b.push(gpp);
     }
-    fit_prony(&w, &a, &b, terms_per_decade)
+    fit_prony(&w, &a, &b, terms_per_decade, loss_weight)
 }
 
 /// A shift law fitted by [`fit_wlf`] or [`fit_arrhenius`].

@@ -41,7 +41,7 @@ fn prony_fit_recovers_terms_on_its_grid() {
     let omega: Vec<f64> = (0..61).map(|k| 10f64.powf(-3.0 + 0.1 * k as f64)).collect();
     let p = Prony::new(1e6, &[1e8, 3e7, 1e7], &[1e-2, 1e0, 1e2]).unwrap();
     let (gp, gpp): (Vec<f64>, Vec<f64>) = omega.iter().map(|&w| p.eval(w)).unzip();
-    let f = fit_prony(&omega, &gp, &gpp, 1.0).unwrap();
+    let f = fit_prony(&omega, &gp, &gpp, 1.0, 1.0).unwrap();
     assert!(f.rms_storage < 1e-9 && f.rms_loss < 1e-9, "{f:?}");
     assert!((f.prony.g_inf() - 1e6).abs() < 1e-3, "{}", f.prony.g_inf());
     assert_eq!(f.prony.g().len(), 3, "{:?}", f.prony.g());
