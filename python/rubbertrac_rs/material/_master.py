@@ -272,9 +272,11 @@ class MasterCurve:
         solved by the Lawson–Hanson active-set NNLS in Rust. The points ω_k are the table's
         log–log interpolant (:meth:`from_table`) sampled log-uniformly at 20 per decade over
         its measured range, so every decade weighs the same however densely it was measured.
-        NNLS keeps only the terms it needs (typically about one per decade); the others are
-        dropped. G′ and G″ of the result are Kramers–Kronig consistent by construction; a
-        table that is not (noise, a poor superposition) shows as the fit error.
+        Terms whose g_i comes out 0 are dropped (a sparse spectrum keeps few; a noisy one may
+        keep all). G′ and G″ of the result are Kramers–Kronig consistent by construction; a
+        table that is not (noise, a poor superposition) shows as the fit error (the shared
+        pyvisco master curve: 18 % rms in G′, 13 % in G″, while each alone fits to 1–3 %;
+        see ``loss_weight``).
 
         Parameters
         ----------

@@ -226,7 +226,7 @@ pub const NNLS_MIN_MAX_ITER: usize = 30;
 pub const PRONY_FIT_TERMS_PER_DECADE: f64 = 2.0;
 
 /// Most relaxation times per decade [`crate::material::fit::fit_prony`] accepts: closer τ_i
-/// give nearly collinear columns, and NNLS keeps about one term per decade anyway.
+/// give nearly collinear columns and no better fit (the Maxwell bump is ~1.1 decades wide).
 pub const PRONY_FIT_MAX_TERMS_PER_DECADE: f64 = 10.0;
 
 /// Most candidate relaxation times of one Prony fit (a guard: 10 per decade over 200 decades).
