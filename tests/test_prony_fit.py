@@ -90,13 +90,14 @@ def _dense_table(
 
 
 def test_fit_recovers_a_series_whose_times_lie_on_the_grid() -> None:
-    # ω over 1e-4 … 1e4 rad/s, 1 per decade: the candidate τ are 1e-4 … 1e4 s exactly
+    # ω over 1e-4 … 1e4 rad/s, 1 per decade: the candidate τ are 1e-5 … 1e5 s exactly (the
+    # data's 1/ω range and one decade beyond each end)
     g_inf, g, tau = 2e6, np.array([3e8, 5e7, 1e7]), np.array([1e-3, 1e-1, 1e1])
     w, gp, gpp = _dense_table(g_inf, g, tau, -4.0, 4.0)
     c = rt.MasterCurve.fit_prony(w, gp, gpp, t_ref=20.0, unit="rad/s", terms_per_decade=1.0)
     f = c.fit
     assert isinstance(f, rt.PronyFit) and c.kind == "prony"
-    np.testing.assert_allclose(f.tau_grid, np.logspace(-4, 4, 9), rtol=1e-12)
+    np.testing.assert_allclose(f.tau_grid, np.logspace(-5, 5, 11), rtol=1e-12)
     # the only error left is the log–log PCHIP of the 40-per-decade table (≤ 1e-6 relative)
     assert f.rms_storage < 1e-6 and f.rms_loss < 1e-6, f
     assert f.g_inf == pytest.approx(g_inf, rel=1e-4)
@@ -314,3 +315,19 @@ def test_fit_prony_refuses_a_prony_curve_and_arrays_beside_a_curve() -> None:
         rt.MasterCurve.fit_prony(table, _G1, _G2)
     with pytest.raises(P, match="t_ref"):
         rt.MasterCurve.fit_prony(table, t_ref=5.0)
+
+
+def test_fit_represents_the_spectrum_just_beyond_the_data() -> None:
+    """A broad Prony spectrum (the representative compound) seen over 11 decades only: the
+    terms just outside the measured range shape its ends. With the grid reaching a decade
+    beyond the data the refit matches to 0.2 % everywhere (measured 0.07 % in G′, 0.17 % in
+    G″ by SciPy's NNLS on the same grid); without the margin the top frequency was 9 % off."""
+    c0 = rt.representative_compound()
+    f = np.logspace(-3, 8, 221)
+    w = 2 * np.pi * f
+    gp, gpp = c0.storage(w, 20.0), c0.loss(w, 20.0)
+    c = rt.MasterCurve.fit_prony(f, gp, gpp, t_ref=20.0)
+    assert c.fit is not None
+    assert c.fit.max_storage < 2e-3 and c.fit.max_loss < 2e-3, c.fit
+    np.testing.assert_allclose(c.storage(w, 20.0), gp, rtol=2e-3)
+    np.testing.assert_allclose(c.loss(w, 20.0), gpp, rtol=2e-3)

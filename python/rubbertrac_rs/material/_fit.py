@@ -38,7 +38,8 @@ class PronyFit:
     g_i, tau_i : ndarray of float64
         The fitted terms with g_i > 0: moduli in Pa, relaxation times in s (increasing τ).
     tau_grid : ndarray of float64
-        The candidate relaxation times (s), log-spaced from 1/ω_max to 1/ω_min.
+        The candidate relaxation times (s), log-spaced from 1/ω_max to 1/ω_min of the data,
+        one decade beyond each end.
     terms_per_decade : float
         Candidates per decade.
     loss_weight : float

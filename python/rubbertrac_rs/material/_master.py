@@ -339,8 +339,9 @@ class MasterCurve:
         r"""A Prony series (generalised Maxwell model) fitted to a table by non-negative least
         squares; the fit and its error are in ``.fit`` (:class:`PronyFit`).
 
-        The relaxation times are fixed, log-spaced from 1/ω_max to 1/ω_min of the data with
-        ``terms_per_decade`` per decade (both ends included); G∞ ≥ 0 and g_i ≥ 0 minimise
+        The relaxation times are fixed, log-spaced from 1/ω_max to 1/ω_min of the data and
+        one decade beyond each end (a Maxwell term shapes the moduli about a decade either
+        side of ω = 1/τ), with ``terms_per_decade`` per decade (both ends included); G∞ ≥ 0 and g_i ≥ 0 minimise
 
         .. math::
 

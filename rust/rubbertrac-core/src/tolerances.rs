@@ -286,3 +286,10 @@ pub const ISOTHERM_SHIFT_XTOL: f64 = 1e-6;
 /// isotherms are averaged into one master-curve point: well below the 1/3-decade spacing of a
 /// standard sweep (0.1, 0.215, 0.464, 1 … Hz), so that one isotherm's own points never merge.
 pub const ISOTHERM_MERGE_DECADES: f64 = 0.1;
+
+/// Decades by which the relaxation times of [`crate::material::fit::prony_tau_grid`] reach
+/// beyond 1/ω_max and 1/ω_min of the data: a Maxwell term shapes G′ and G″ about a decade
+/// either side of ω = 1/τ, so the spectrum just outside the data must be representable (a
+/// Prony curve sampled over 11 decades refitted without the margin: 9 % max error at its top
+/// frequency; with it, below 0.2 %).
+pub const PRONY_FIT_GRID_MARGIN_DECADES: f64 = 1.0;

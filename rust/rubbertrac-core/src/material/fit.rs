@@ -20,8 +20,9 @@ use super::shift::{Shift, GAS_CONSTANT, ZERO_CELSIUS_IN_KELVIN};
 use super::table::TableCurve;
 use crate::error::{Error, Result};
 use crate::tolerances::{
-    NNLS_MAX_ITER_FACTOR, NNLS_MIN_MAX_ITER, PRONY_FIT_MAX_TERMS, PRONY_FIT_MAX_TERMS_PER_DECADE,
-    PRONY_FIT_SAMPLES_PER_DECADE, WLF_FIT_C2_SCAN, WLF_FIT_C2_SPAN, WLF_FIT_XTOL,
+    NNLS_MAX_ITER_FACTOR, NNLS_MIN_MAX_ITER, PRONY_FIT_GRID_MARGIN_DECADES, PRONY_FIT_MAX_TERMS,
+    PRONY_FIT_MAX_TERMS_PER_DECADE, PRONY_FIT_SAMPLES_PER_DECADE, WLF_FIT_C2_SCAN, WLF_FIT_C2_SPAN,
+    WLF_FIT_XTOL,
 };
 
 /// The solution of [`nnls`].
@@ -171,7 +172,8 @@ pub struct PronyFit {
     pub n_points: usize,
 }
 
-/// Relaxation times log-spaced from 1/ω_max to 1/ω_min (s), `terms_per_decade` per decade and
+/// Relaxation times log-spaced from 1/ω_max to 1/ω_min (s), extended by
+/// [`PRONY_FIT_GRID_MARGIN_DECADES`] at both ends, `terms_per_decade` per decade and
 /// both ends included: n = max(1, ⌈decades · terms_per_decade⌉) + 1 times.
 pub fn prony_tau_grid(omega_min: f64, omega_max: f64, terms_per_decade: f64) -> Result<Vec<f64>> {
     if !(terms_per_decade.is_finite()
@@ -181,10 +183,13 @@ pub fn prony_tau_grid(omega_min: f64, omega_max: f64, terms_per_decade: f64) -> 
         return Err(Error::parameter("terms_per_decade", terms_per_decade, "finite, > 0 and <= 10"));
     }
     let (lo, hi) = ((1.0 / omega_max).log10(), (1.0 / omega_min).log10());
-    let decades = hi - lo;
-    if !(decades.is_finite() && decades > 0.0) {
+    if !(hi - lo).is_finite() || hi - lo <= 0.0 {
         return Err(Error::data("frequency", "the frequencies span no range; a fit needs at least two"));
     }
+    // The spectrum just outside the data shapes the moduli at its ends (a Maxwell term acts
+    // about a decade either side of 1/τ): the grid reaches PRONY_FIT_GRID_MARGIN_DECADES beyond.
+    let (lo, hi) = (lo - PRONY_FIT_GRID_MARGIN_DECADES, hi + PRONY_FIT_GRID_MARGIN_DECADES);
+    let decades = hi - lo;
     let steps = ((decades * terms_per_decade - 1e-9).ceil() as usize).max(1);
     if steps + 1 > PRONY_FIT_MAX_TERMS {
         return Err(Error::parameter(
@@ -244,10 +249,11 @@ pub fn fit_prony(
     for k in 0..n {
         a[(k, 0)] = 1.0 / storage[k];
         for (i, &t) in tau.iter().enumerate() {
-            let x = omega[k] * t;
-            let d = 1.0 / (1.0 + x * x);
-            a[(k, i + 1)] = x * x * d / storage[k];
-            a[(n + k, i + 1)] = loss_weight * x * d / loss[k];
+            // The Maxwell term for one unit of modulus, in the form Prony::eval uses (no
+            // overflow of x² at extreme ωτ).
+            let (sp, lo) = Prony::unit_term(omega[k] * t);
+            a[(k, i + 1)] = sp / storage[k];
+            a[(n + k, i + 1)] = loss_weight * lo / loss[k];
         }
     }
     let scale: Vec<f64> = (0..cols).map(|j| a.column(j).norm()).collect();

@@ -68,6 +68,18 @@ impl Prony {
         &self.tau
     }
 
+    /// One Maxwell term of unit modulus at x = ωτ ≥ 0: (x²/(1 + x²), x/(1 + x²)), exact in
+    /// the limits (no overflow of x²).
+    #[inline]
+    pub fn unit_term(x: f64) -> (f64, f64) {
+        if x < PRONY_LARGE_X {
+            let d = 1.0 / (1.0 + x * x);
+            (x * x * d, x * d)
+        } else {
+            (1.0, 1.0 / x)
+        }
+    }
+
     /// (G′, G″) in Pa at the (reduced) angular frequency ω ≥ 0 (rad/s; +∞ allowed).
     pub fn eval(&self, omega: f64) -> (f64, f64) {
         let mut gp = self.g_inf;
