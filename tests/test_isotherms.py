@@ -330,3 +330,12 @@ def test_the_bundled_sweep_is_an_example(data_dir: Path) -> None:
     assert rt.example_path("pyvisco-master").is_file()
     assert (data_dir / "pyvisco" / "freq_raw__shift_factors.csv").is_file()
     assert (data_dir / "pyvisco" / "LICENSE").is_file()
+
+
+def test_isotherms_that_do_not_fix_their_shift_are_refused() -> None:
+    # moduli flat in frequency match equally at every shift: the best "shift" would be the
+    # edge of the search range, which must not come back as a shift factor
+    f = np.tile(np.logspace(-1, 2, 10), 5)
+    T = np.repeat([0.0, 10.0, 20.0, 30.0, 40.0], 10)
+    with pytest.raises(rt.ConvergenceError, match="edge of the admissible range"):
+        rt.MasterCurve.from_isotherms(f, np.full(50, 1e6), np.full(50, 1e5), T, t_ref=20.0)

@@ -270,7 +270,24 @@ fn pair_shift(
     } else {
         (best, best_m)
     };
-    Ok(if m <= best_m { (d, m.sqrt()) } else { (best, best_m.sqrt()) })
+    let (d, m) = if m <= best_m { (d, m) } else { (best, best_m) };
+    // A minimum on the edge of the admissible shifts means the data do not fix the shift (a
+    // curve flat in frequency matches equally at every δ; the scan then keeps its first
+    // point): refuse rather than return the edge of the search range as a shift factor.
+    if d - lo <= h || hi - d <= h {
+        return Err(Error::NoConvergence {
+            method: "isotherm shifting",
+            reason: format!(
+                "the best shift of the isotherm at {:.4} °C against the one at {:.4} °C lies at \
+                 the edge of the admissible range ({lo:.3} … {hi:.3} decades, at least \
+                 min_overlap = {min_overlap} decades of overlap): the curves do not fix it \
+                 (flat in frequency, or too short an overlap); shift on another quantity \
+                 (shift_on=) or pass the shift factors (shift=)",
+                t.1, t.0
+            ),
+        });
+    }
+    Ok((d, m.sqrt()))
 }
 
 fn check_options(o: &IsothermOptions) -> Result<()> {
