@@ -186,3 +186,23 @@ def test_bad_arguments_and_missing_files(tmp_path: Path) -> None:
         rt.load_shift_factors(tmp_path / "none.csv")
     with pytest.raises(F, match="log_aT"):
         rt.load_shift_factors(p)
+
+
+@pytest.mark.parametrize(
+    ("cells", "match"),
+    [
+        ("1,,3", r"column \"E'\" \(storage\), data row 2: value nan is empty"),
+        ("1,nan,3", "data row 2: value nan is empty or not finite"),
+        ("1,-2,3", r"\(storage\), data row 2: value -2.0 is not > 0"),
+        ("1,2,inf", r"\(loss\), data row 2: value inf"),
+        ("1,1e400,3", "data row 2"),
+        ("0,2,3", r"\(frequency\), data row 2: value 0.0 is not > 0"),
+    ],
+)
+def test_bad_cells_are_refused_on_reading_with_the_row(
+    tmp_path: Path, cells: str, match: str
+) -> None:
+    p = write(tmp_path, "cells.csv", f"f,E',E''\nHz,MPa,MPa\n1,2,3\n{cells}\n")
+    with pytest.raises(F, match=match) as e:
+        rt.load_dma(p)
+    assert str(p) in str(e.value)

@@ -640,3 +640,26 @@ def test_kraus_fit_refuses_bad_sweeps() -> None:
         rt.Kraus.fit(g, np.ones(10), np.full(10, np.nan))
     with pytest.raises(I, match="distinct"):
         rt.Kraus.fit(np.repeat(g[:4], 3)[:10], np.ones(10), np.ones(10))
+
+
+def test_values_that_overflow_are_refused_not_returned() -> None:
+    f = np.logspace(-2, 3, 20)
+    far = rt.MasterCurve.from_table(
+        f,
+        1e6 * (1 + f**0.3),
+        1e5 * (1 + f**0.2),
+        t_ref=20.0,
+        shift=rt.Arrhenius(1e7, 20.0),
+        extrapolate=True,
+    )
+    with pytest.raises(D, match="Loss is inf"):
+        far.loss(1.0, -273.0)  # a_T = 10^(~10⁶): the extrapolated power law is ∞
+    with pytest.raises(D, match="TanDelta"):
+        rt.MasterCurve.from_prony(0.0, [1.0], [1.0], t_ref=0.0).tan_delta(1e-170, 0.0)
+    with pytest.raises(D, match="overflows"):
+        rt.MasterCurve.from_prony(1e308, [1e308, 1e308], [1.0, 2.0], t_ref=0.0)
+    with pytest.raises(D, match="log_at"):
+        rt.ShiftTable([0.0, 1.0], [1e308, -1e308])
+    assert rt.WLF(8.0, 50.0, 0.0).log_at(1e308) == pytest.approx(-8.0)  # C1 (dT/(C2 + dT))
+    with pytest.raises(D, match="decades"):
+        rt.MasterCurve.fit_prony([1e-150, 1.0, 1e150], [1.0, 2.0, 3.0], [1.0, 2.0, 3.0], t_ref=0.0)

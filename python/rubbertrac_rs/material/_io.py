@@ -292,6 +292,22 @@ def _to_float(path: Path | None, column: str, values: Sequence[Any], decimal_com
     return out
 
 
+def _check_column(path: Path, role: str, column: str, v: NDArray[np.float64]) -> None:
+    """Refuses, naming the file, the column and the data row, a cell that is empty, not
+    finite, or outside its role's domain (frequencies and moduli > 0, amplitudes >= 0)."""
+    bad = ~np.isfinite(v)
+    what = "empty or not finite"
+    if not bad.any() and role in ("frequency", "storage", "loss"):
+        bad, what = v <= 0, "not > 0"
+    if not bad.any() and role == "strain_amplitude":
+        bad, what = v < 0, "negative"
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise DmaFormatError(
+            f"{path}: column {column!r} ({role}), data row {i + 1}: value {float(v[i])!r} is {what}"
+        )
+
+
 def _read_text(path: Path, delimiter: str | None) -> tuple[list[list[str]], bool]:
     try:
         text = path.read_text(encoding="utf-8-sig")
@@ -522,7 +538,9 @@ def load_dma(
                 f"{p}: column {name!r} ({role}) has no unit; pass units={{{role!r}: ...}}"
             )
         kind, factor, offset = _unit_of(p, role, name, unit)
-        v = _to_float(p, name, [r[i] for r in data], decimal_comma) * factor + offset
+        raw = _to_float(p, name, [r[i] for r in data], decimal_comma)
+        _check_column(p, role, name, raw)
+        v = raw * factor + offset
         if kind == "angular":
             v = v / (2.0 * np.pi)
         values[role] = v

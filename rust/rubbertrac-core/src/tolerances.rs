@@ -293,3 +293,12 @@ pub const ISOTHERM_MERGE_DECADES: f64 = 0.1;
 /// Prony curve sampled over 11 decades refitted without the margin: 9 % max error at its top
 /// frequency; with it, below 0.2 %).
 pub const PRONY_FIT_GRID_MARGIN_DECADES: f64 = 1.0;
+
+/// Largest |log10 a_T| a shift table may hold (decades): measured shifts span tens of decades;
+/// beyond this the PCHIP arithmetic (slopes, differences) would overflow to ∞ − ∞.
+pub const SHIFT_TABLE_MAX_ABS_LOG_AT: f64 = 1e4;
+
+/// Widest frequency range (decades) of the data of a Prony fit: master curves of rubber span
+/// 20–40 decades; a wider table (a unit slip, a stray point) would make a least-squares
+/// problem of thousands of columns that takes minutes, so it is refused.
+pub const PRONY_FIT_MAX_DECADES: f64 = 80.0;

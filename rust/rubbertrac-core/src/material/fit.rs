@@ -20,9 +20,9 @@ use super::shift::{Shift, GAS_CONSTANT, ZERO_CELSIUS_IN_KELVIN};
 use super::table::TableCurve;
 use crate::error::{Error, Result};
 use crate::tolerances::{
-    NNLS_MAX_ITER_FACTOR, NNLS_MIN_MAX_ITER, PRONY_FIT_GRID_MARGIN_DECADES, PRONY_FIT_MAX_TERMS,
-    PRONY_FIT_MAX_TERMS_PER_DECADE, PRONY_FIT_SAMPLES_PER_DECADE, WLF_FIT_C2_SCAN, WLF_FIT_C2_SPAN,
-    WLF_FIT_XTOL,
+    NNLS_MAX_ITER_FACTOR, NNLS_MIN_MAX_ITER, PRONY_FIT_GRID_MARGIN_DECADES, PRONY_FIT_MAX_DECADES,
+    PRONY_FIT_MAX_TERMS, PRONY_FIT_MAX_TERMS_PER_DECADE, PRONY_FIT_SAMPLES_PER_DECADE, WLF_FIT_C2_SCAN,
+    WLF_FIT_C2_SPAN, WLF_FIT_XTOL,
 };
 
 /// The solution of [`nnls`].
@@ -188,6 +188,16 @@ pub fn prony_tau_grid(omega_min: f64, omega_max: f64, terms_per_decade: f64) -> 
     }
     // The spectrum just outside the data shapes the moduli at its ends (a Maxwell term acts
     // about a decade either side of 1/τ): the grid reaches PRONY_FIT_GRID_MARGIN_DECADES beyond.
+    if hi - lo > PRONY_FIT_MAX_DECADES {
+        return Err(Error::data(
+            "frequency",
+            format!(
+                "the frequencies span {:.1} decades; a Prony fit takes at most {PRONY_FIT_MAX_DECADES} \
+                 (master curves of rubber span 20–40)",
+                hi - lo
+            ),
+        ));
+    }
     let (lo, hi) = (lo - PRONY_FIT_GRID_MARGIN_DECADES, hi + PRONY_FIT_GRID_MARGIN_DECADES);
     let decades = hi - lo;
     let steps = ((decades * terms_per_decade - 1e-9).ceil() as usize).max(1);

@@ -420,6 +420,23 @@ impl MasterCurve {
                     }
                 });
             }
+            // A value that overflowed (a far extrapolation, a shift of hundreds of decades) or
+            // underflowed into a division by zero is refused, never returned.
+            for (q, o) in quantities.iter().zip(outs.iter()) {
+                if let Some(i) = crate::parallel::first_failing(o, |v| v.is_finite()) {
+                    let w = omega[if omega.len() == 1 { 0 } else { i }];
+                    let tt = temperature[if temperature.len() == 1 { 0 } else { i }];
+                    return Err(Error::data(
+                        "omega",
+                        format!(
+                            "at index {i}, ω = {w:e} rad/s and T = {tt} °C: {q:?} is {} (the \
+                             reduced frequency ω a_T lies where the curve's values over- or \
+                             underflow)",
+                            o[i]
+                        ),
+                    ));
+                }
+            }
             if let Source::Table(t) = &self.source {
                 if !t.extrapolate() {
                     if let Some(i) = crate::parallel::first_failing(outside, |&f| !f) {

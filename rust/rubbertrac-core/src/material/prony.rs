@@ -46,6 +46,10 @@ impl Prony {
                 format!("value {} at index {i}; must be finite and > 0", tau[i]),
             ));
         }
+        let total = g_inf + g.iter().sum::<f64>();
+        if !total.is_finite() {
+            return Err(Error::data("g_i", format!("G∞ + Σ g_i = {total}: the glassy modulus overflows")));
+        }
         if g_inf == 0.0 && g.iter().all(|&v| v == 0.0) {
             return Err(Error::data("g_i", "every modulus (g_inf and all g_i) is 0: no material"));
         }

@@ -15,6 +15,7 @@ use rayon::prelude::*;
 use super::table::Pchip;
 use crate::error::{Error, Result};
 use crate::tolerances::MATERIAL_PAR_CHUNK;
+use crate::tolerances::SHIFT_TABLE_MAX_ABS_LOG_AT;
 
 /// 0 °C in kelvin.
 pub const ZERO_CELSIUS_IN_KELVIN: f64 = 273.15;
@@ -85,6 +86,16 @@ impl Shift {
                 format!("value {} at index {i}; must be finite and above −273.15 °C", temperature[i]),
             ));
         }
+        if let Some(i) = log_at.iter().position(|v| v.is_nan() || v.abs() > SHIFT_TABLE_MAX_ABS_LOG_AT) {
+            return Err(Error::data(
+                "log_at",
+                format!(
+                    "value {} at index {i}; must be finite with |log10 a_T| <= {SHIFT_TABLE_MAX_ABS_LOG_AT:e} \
+                     decades",
+                    log_at[i]
+                ),
+            ));
+        }
         let (mut t, mut l) = (temperature.to_vec(), log_at.to_vec());
         if t.len() >= 2 && t[1] < t[0] {
             t.reverse();
@@ -150,7 +161,9 @@ impl Shift {
         match self {
             Shift::Wlf { c1, c2, t_ref } => {
                 let dt = t - t_ref;
-                -c1 * dt / (c2 + dt)
+                // the ratio first: dt/(C2 + dt) is within (−∞, 1) and C1 × it cannot overflow
+                // for T above the singularity and finite C1
+                -c1 * (dt / (c2 + dt))
             }
             Shift::Arrhenius { activation_energy, t_ref } => {
                 let (tk, rk) = (t + ZERO_CELSIUS_IN_KELVIN, t_ref + ZERO_CELSIUS_IN_KELVIN);
@@ -169,7 +182,7 @@ impl Shift {
             Shift::Wlf { c1, c2, t_ref } => {
                 for (o, &v) in out.iter_mut().zip(t) {
                     let dt = v - t_ref;
-                    *o = -c1 * dt / (c2 + dt);
+                    *o = -c1 * (dt / (c2 + dt));
                 }
             }
             _ => {
