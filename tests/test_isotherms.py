@@ -339,3 +339,24 @@ def test_isotherms_that_do_not_fix_their_shift_are_refused() -> None:
     T = np.repeat([0.0, 10.0, 20.0, 30.0, 40.0], 10)
     with pytest.raises(rt.ConvergenceError, match="edge of the admissible range"):
         rt.MasterCurve.from_isotherms(f, np.full(50, 1e6), np.full(50, 1e5), T, t_ref=20.0)
+
+
+@pytest.mark.parametrize("vertical", ["temperature", "fit"])
+def test_a_vertically_shifted_curve_returns_the_measured_moduli_at_every_isotherm(
+    vertical: str,
+) -> None:
+    # isotherms of a known curve with the Rouse factor b_T = T/T_ref: the master curve carries
+    # b_T, so G*(ω, T) = b_T G*(ω a_T, T_ref) reproduces every measured point (the residual is
+    # the PCHIP of the merged table: measured 2e-4 in G′, 5e-4 in G″)
+    c0 = rt.representative_compound()
+    T = np.repeat(np.arange(-40.0, 81.0, 10.0), 13)
+    f = np.tile(np.logspace(-1, 2, 13), 13)
+    w = 2 * np.pi * f
+    bt = (T + 273.15) / (20.0 + 273.15)
+    gp, gpp = bt * c0.storage(w, T), bt * c0.loss(w, T)
+    m = rt.MasterCurve.from_isotherms(f, gp, gpp, T, t_ref=20.0, vertical=vertical)
+    np.testing.assert_allclose(m.storage(w, T), gp, rtol=2e-3)
+    np.testing.assert_allclose(m.loss(w, T), gpp, rtol=5e-3)
+    if vertical == "fit":  # a fitted b_T is known over the isotherms' range only
+        with pytest.raises(rt.InvalidDataError, match="vertical shift"):
+            m.storage(1.0, 90.0)

@@ -255,6 +255,16 @@ def from_isotherms(
         shift=factors if s is None else s,
         extrapolate=bool(extrapolate),
     )
+    # G*(ω, T) = b_T G*(ω a_T, T_ref): the curve carries b_T, so that it returns the measured
+    # moduli at the isotherm temperatures (the Rouse factor everywhere; a fitted b_T within
+    # the isotherms' temperature range, refused outside it).
+    if vert == "temperature":
+        out._kernel = out._kernel.with_vertical("rouse")
+    elif vert == "fit":
+        o = np.argsort(temps)
+        out._kernel = out._kernel.with_vertical(
+            "table", np.ascontiguousarray(temps[o]), np.ascontiguousarray(log_bt[o])
+        )
     for arr in (temps, log_at, log_bt, mis, ovl):
         arr.flags.writeable = False
     m = np.asarray(merged, dtype=np.int64)

@@ -5,7 +5,9 @@
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadwriteArray1};
 use pyo3::prelude::*;
-use rubbertrac_core::material::{MasterCurve, Prony, Quantity, Shift, Source, TableCurve};
+use rubbertrac_core::material::{
+    MasterCurve, Pchip, Prony, Quantity, Shift, Source, TableCurve, VerticalShift,
+};
 
 use crate::arrays::slice1;
 use crate::errors::{to_py, InvalidDataError};
@@ -147,6 +149,32 @@ impl MasterCurveKernel {
             .with_scale(storage_factor, loss_factor)
             .map(|inner| MasterCurveKernel { inner })
             .map_err(to_py)
+    }
+
+    /// The same curve with a vertical shift b_T: "rouse" (T/T_ref in kelvin) or "table"
+    /// (log10 b_T over `temperature`, °C).
+    #[pyo3(signature = (kind, temperature=None, log_bt=None))]
+    fn with_vertical(
+        &self,
+        kind: &str,
+        temperature: Option<PyReadonlyArray1<'_, f64>>,
+        log_bt: Option<PyReadonlyArray1<'_, f64>>,
+    ) -> PyResult<Self> {
+        let v = match (kind, &temperature, &log_bt) {
+            ("rouse", None, None) => VerticalShift::Rouse,
+            ("table", Some(t), Some(l)) => {
+                let (t, l) = (slice1("temperature", t)?, slice1("log_bt", l)?);
+                let p = Pchip::new("temperature", t.to_vec(), "log_bt", l.to_vec()).map_err(to_py)?;
+                VerticalShift::Table(p)
+            }
+            _ => {
+                return Err(InvalidDataError::new_err(format!(
+                    "vertical: kind {kind:?} takes {}",
+                    if kind == "table" { "temperature and log_bt" } else { "no arrays" }
+                )))
+            }
+        };
+        self.inner.with_vertical(v).map(|inner| MasterCurveKernel { inner }).map_err(to_py)
     }
 
     /// The factors (on G′, on G″) of `with_scale`; (1, 1) without.

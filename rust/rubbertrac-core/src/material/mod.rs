@@ -21,7 +21,9 @@ pub mod table;
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::tolerances::{MATERIAL_PAR_CHUNK, MODULUS_SQUARES_MAX, MODULUS_SQUARES_MIN, SHIFT_REF_TOL};
+use crate::tolerances::{
+    MATERIAL_PAR_CHUNK, MODULUS_SQUARES_MAX, MODULUS_SQUARES_MIN, SHIFT_REF_TOL, SHIFT_TABLE_MAX_ABS_LOG_AT,
+};
 pub use prony::{Prony, PRONY_BLOCK};
 pub use shift::Shift;
 pub use table::{Pchip, TableCurve};
@@ -145,6 +147,29 @@ pub struct MasterCurve {
     /// Factors (on G′, on G″) applied to every value: a strain-amplitude (Payne) correction of
     /// a linear master curve, (1, 1) without one.
     scale: (f64, f64),
+    /// The vertical shift b_T(T) of G*(ω, T) = b_T G*(ω a_T, T_ref), if any.
+    vertical: Option<VerticalShift>,
+}
+
+/// A vertical shift factor b_T(T) of time–temperature superposition (from shifting raw
+/// isotherms, [`isotherms`]): G*(ω, T) = b_T G*(ω a_T, T_ref).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum VerticalShift {
+    /// The Rouse (entropic) factor b_T = T/T_ref in kelvin, at constant density.
+    Rouse,
+    /// log10 b_T tabulated over T (°C), monotone PCHIP; T outside the table is refused.
+    Table(Pchip),
+}
+
+/// The shift of a master curve at one temperature, from [`MasterCurve::log_shift`]: log10 a_T
+/// (horizontal) and b_T (vertical factor, 1 without).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShiftAt {
+    /// log10 a_T(T).
+    pub log_at: f64,
+    /// b_T(T).
+    pub factor: f64,
 }
 
 /// The values of [`MasterCurve::evaluate`].
@@ -189,7 +214,7 @@ impl MasterCurve {
                 }
             }
         }
-        Ok(MasterCurve { source, t_ref, shift, scale: (1.0, 1.0) })
+        Ok(MasterCurve { source, t_ref, shift, scale: (1.0, 1.0), vertical: None })
     }
 
     /// The same curve with G′ multiplied by `storage_factor` and G″ by `loss_factor` at every
@@ -200,6 +225,40 @@ impl MasterCurve {
         crate::error::check_positive("storage_factor", storage_factor)?;
         crate::error::check_positive("loss_factor", loss_factor)?;
         Ok(MasterCurve { scale: (storage_factor, loss_factor), ..self.clone() })
+    }
+
+    /// The same curve with the vertical shift `vertical` (replacing any earlier one); a table
+    /// must give |log10 b_T(T_ref)| ≤ [`SHIFT_REF_TOL`] and cover T_ref.
+    pub fn with_vertical(&self, vertical: VerticalShift) -> Result<Self> {
+        if let VerticalShift::Table(p) = &vertical {
+            if !p.contains(self.t_ref) || p.eval(self.t_ref).abs() > SHIFT_REF_TOL {
+                return Err(Error::data(
+                    "vertical",
+                    format!("the table of log10 b_T must cover t_ref = {} °C and vanish there", self.t_ref),
+                ));
+            }
+            if let Some(i) = p.y().iter().position(|v| v.is_nan() || v.abs() > SHIFT_TABLE_MAX_ABS_LOG_AT) {
+                return Err(Error::data("vertical", format!("log10 b_T = {} at row {i}", p.y()[i])));
+            }
+        }
+        Ok(MasterCurve { vertical: Some(vertical), ..self.clone() })
+    }
+
+    /// The vertical shift, if any.
+    pub fn vertical(&self) -> Option<&VerticalShift> {
+        self.vertical.as_ref()
+    }
+
+    /// b_T(T) for an admissible T (1 without a vertical shift).
+    #[inline]
+    fn vertical_factor(&self, t: f64) -> f64 {
+        match &self.vertical {
+            None => 1.0,
+            Some(VerticalShift::Rouse) => {
+                (t + shift::ZERO_CELSIUS_IN_KELVIN) / (self.t_ref + shift::ZERO_CELSIUS_IN_KELVIN)
+            }
+            Some(VerticalShift::Table(p)) => 10f64.powf(p.eval(t)),
+        }
     }
 
     /// The factors (on G′, on G″) of [`MasterCurve::with_scale`]; (1, 1) without.
@@ -223,6 +282,18 @@ impl MasterCurve {
     }
 
     fn check_temperature(&self, t: f64) -> Result<()> {
+        if let Some(VerticalShift::Table(p)) = &self.vertical {
+            if t.is_finite() && !p.contains(t) {
+                let (lo, hi) = p.range();
+                return Err(Error::data(
+                    "T",
+                    format!(
+                        "T = {t} °C is outside {lo} … {hi} °C, where the vertical shift b_T of \
+                         the isotherms is known"
+                    ),
+                ));
+            }
+        }
         match &self.shift {
             Some(s) => s.check("T", t),
             None if t == self.t_ref => Ok(()),
@@ -240,7 +311,11 @@ impl MasterCurve {
     /// Whether T (°C) is admissible: [`MasterCurve::check_temperature`] without the message.
     #[inline]
     fn admits(&self, t: f64) -> bool {
-        match &self.shift {
+        let v = match &self.vertical {
+            Some(VerticalShift::Table(p)) => p.contains(t),
+            _ => true,
+        };
+        v && match &self.shift {
             Some(s) => s.admits(t),
             None => t == self.t_ref,
         }
@@ -262,7 +337,7 @@ impl MasterCurve {
     /// log10 a_T(T) for T in °C, checked: an error names `name` when T is outside the shift
     /// function's domain (or T ≠ T_ref without a shift function). For kernels that evaluate
     /// many frequencies at one temperature: shift once, then call [`MasterCurve::moduli_reduced`].
-    pub fn log_shift(&self, name: &'static str, t: f64) -> Result<f64> {
+    pub fn log_shift(&self, name: &'static str, t: f64) -> Result<ShiftAt> {
         self.check_temperature(t).map_err(|e| match e {
             Error::InvalidData { reason, .. } => Error::data(name, reason),
             Error::InvalidParameter { value, expected, .. } => {
@@ -270,7 +345,7 @@ impl MasterCurve {
             }
             other => other,
         })?;
-        Ok(self.log_at(t))
+        Ok(ShiftAt { log_at: self.log_at(t), factor: self.vertical_factor(t) })
     }
 
     /// (G′, G″) in Pa at ω (rad/s, finite and > 0) and log10 a_T = `log_at` (from
@@ -278,8 +353,9 @@ impl MasterCurve {
     /// Unchecked: a table without extrapolation still returns its end-slope continuation here,
     /// with the flag set; the caller must refuse or report flagged points.
     #[inline]
-    pub fn moduli_reduced(&self, omega: f64, log_at: f64) -> (f64, f64, bool) {
-        self.point(omega, log_at)
+    pub fn moduli_reduced(&self, omega: f64, shift: ShiftAt) -> (f64, f64, bool) {
+        let (a, b, out) = self.point(omega, shift.log_at);
+        (a * shift.factor, b * shift.factor, out)
     }
 
     /// (G′, G″, outside the table) at ω (rad/s) and log10 a_T.
@@ -413,7 +489,14 @@ impl MasterCurve {
                             Some(l) => la = [l; PRONY_BLOCK],
                             None => self.log_at_into(&temperature[i0..i0 + m], &mut la[..m]),
                         }
-                        let (gp, gpp) = self.block(&w, &la, m, flags);
+                        let (mut gp, mut gpp) = self.block(&w, &la, m, flags);
+                        if self.vertical.is_some() {
+                            for j in 0..m {
+                                let tj = temperature[if temperature.len() == 1 { 0 } else { i0 + j }];
+                                let b = self.vertical_factor(tj);
+                                (gp[j], gpp[j]) = (gp[j] * b, gpp[j] * b);
+                            }
+                        }
                         for (q, o) in quantities.iter().zip(outs.iter_mut()) {
                             q.fill(&gp[..m], &gpp[..m], &mut o[j0..j0 + m]);
                         }
