@@ -663,3 +663,41 @@ def test_values_that_overflow_are_refused_not_returned() -> None:
     assert rt.WLF(8.0, 50.0, 0.0).log_at(1e308) == pytest.approx(-8.0)  # C1 (dT/(C2 + dT))
     with pytest.raises(D, match="decades"):
         rt.MasterCurve.fit_prony([1e-150, 1.0, 1e150], [1.0, 2.0, 3.0], [1.0, 2.0, 3.0], t_ref=0.0)
+
+
+def _curves() -> list[Any]:
+    f = np.logspace(-2, 3, 20)
+    table = rt.MasterCurve.from_table(
+        f, 1e6 * (1 + f**0.3), 1e5 * (1 + f**0.2), t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0)
+    )
+    k = rt.Kraus(0.02, storage_ratio=0.4, loss_peak_ratio=2.0)
+    c = rt.representative_compound()
+    return [c, c.with_payne(k, 0.05), table, rt.MasterCurve.fit_prony(table)]
+
+
+@pytest.mark.parametrize("i", range(4))
+def test_curves_pickle_and_copy_to_the_same_values(i: int) -> None:
+    import copy
+    import pickle
+
+    c = _curves()[i]
+    w, T = np.logspace(-1, 3, 9), np.linspace(0.0, 40.0, 9)
+    for c2 in (pickle.loads(pickle.dumps(c)), copy.deepcopy(c)):
+        v, v2 = c.evaluate(w, T), c2.evaluate(w, T)
+        np.testing.assert_array_equal(v2.storage, v.storage)
+        np.testing.assert_array_equal(v2.loss, v.loss)
+        assert (c2.t_ref, c2.kind, c2.strain_amplitude) == (c.t_ref, c.kind, c.strain_amplitude)
+        assert (c2.fit is None) == (c.fit is None)
+
+
+def test_curves_are_immutable_and_laws_pickle() -> None:
+    import pickle
+
+    c = rt.representative_compound()
+    with pytest.raises(AttributeError, match="immutable"):
+        c.t_ref = 99.0  # type: ignore[misc]
+    for law in (rt.WLF(8.86, 101.6, 20.0), rt.Arrhenius(1e5, 0.0), rt.ShiftTable([0, 1], [1, 0])):
+        back = pickle.loads(pickle.dumps(law))
+        np.testing.assert_array_equal(back.log_at([0.0, 0.5]), law.log_at([0.0, 0.5]))
+    fitted = rt.WLF.fit([40.0, 50.0, 60.0, 70.0], [0.0, -1.2, -2.2, -3.0], t_ref=40.0)
+    assert pickle.loads(pickle.dumps(fitted)).fitted is not None

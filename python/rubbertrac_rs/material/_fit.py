@@ -172,7 +172,7 @@ def fit_prony(
     out = cls.from_prony(g_inf, g, tau, t_ref=tr, shift=s)
     for a in (g, tau, grid):
         a.flags.writeable = False
-    out.fit = PronyFit(g_inf, g, tau, grid, tpd, lw, rs, ms, rl, ml, n, it)
+    out._set(fit=PronyFit(g_inf, g, tau, grid, tpd, lw, rs, ms, rl, ml, n, it))
     return out
 
 
@@ -259,28 +259,30 @@ def from_isotherms(
     # moduli at the isotherm temperatures (the Rouse factor everywhere; a fitted b_T within
     # the isotherms' temperature range, refused outside it).
     if vert == "temperature":
-        out._kernel = out._kernel.with_vertical("rouse")
+        out = out._then("vertical", "rouse")
     elif vert == "fit":
         o = np.argsort(temps)
-        out._kernel = out._kernel.with_vertical(
-            "table", np.ascontiguousarray(temps[o]), np.ascontiguousarray(log_bt[o])
+        out = out._then(
+            "vertical", "table", np.ascontiguousarray(temps[o]), np.ascontiguousarray(log_bt[o])
         )
     for arr in (temps, log_at, log_bt, mis, ovl):
         arr.flags.writeable = False
     m = np.asarray(merged, dtype=np.int64)
     m.flags.writeable = False
-    out.shift_factors = factors
-    out.fit = IsothermFit(
-        temps,
-        log_at,
-        log_bt,
-        mis,
-        ovl,
-        tuple(counts),
-        float(temps[anchor]),
-        vert,
-        "tan_delta" if vert == "fit" else shift_on,
-        s is None,
-        m,
+    out._set(shift_factors=factors)
+    out._set(
+        fit=IsothermFit(
+            temps,
+            log_at,
+            log_bt,
+            mis,
+            ovl,
+            tuple(counts),
+            float(temps[anchor]),
+            vert,
+            "tan_delta" if vert == "fit" else shift_on,
+            s is None,
+            m,
+        )
     )
     return out

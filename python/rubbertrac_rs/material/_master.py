@@ -132,8 +132,9 @@ class MasterCurve:
     omega_range: tuple[float, float] | None
     payne: Kraus | None
     strain_amplitude: float | None
-    fit: PronyFit | IsothermFit | None = None
-    shift_factors: ShiftTable | None = None
+    fit: PronyFit | IsothermFit | None
+    shift_factors: ShiftTable | None
+    _recipe: tuple[tuple[str, tuple[Any, ...]], ...]
     _kernel: _core.MasterCurveKernel
 
     def __init__(self) -> None:
@@ -147,13 +148,62 @@ class MasterCurve:
         shift: Shift | None,
         kind: str,
         ext: bool,
+        recipe: tuple[tuple[str, tuple[Any, ...]], ...],
     ) -> MasterCurve:
         obj = cls.__new__(cls)
-        obj._kernel = kernel
-        obj.t_ref, obj.shift, obj.kind, obj.extrapolate = t_ref, shift, kind, ext
-        obj.omega_range = kernel.omega_range()
-        obj.payne, obj.strain_amplitude = None, None
+        obj._set(
+            _kernel=kernel,
+            _recipe=recipe,
+            t_ref=t_ref,
+            shift=shift,
+            kind=kind,
+            extrapolate=ext,
+            omega_range=kernel.omega_range(),
+            payne=None,
+            strain_amplitude=None,
+            fit=None,
+            shift_factors=None,
+        )
         return obj
+
+    def _set(self, **attrs: Any) -> None:
+        """Sets attributes of a curve under construction (a curve is immutable once built)."""
+        for k, v in attrs.items():
+            object.__setattr__(self, k, v)
+
+    def _then(self, step: str, *args: Any) -> MasterCurve:
+        """A copy of this curve with its kernel passed through ``with_<step>(*args)``; the
+        step is recorded so that the curve can be rebuilt (pickled)."""
+        kernel = getattr(self._kernel, f"with_{step}")(*args)
+        out = MasterCurve._new(
+            kernel,
+            self.t_ref,
+            self.shift,
+            self.kind,
+            self.extrapolate,
+            (*self._recipe, (step, args)),
+        )
+        out._set(
+            payne=self.payne,
+            strain_amplitude=self.strain_amplitude,
+            fit=self.fit,
+            shift_factors=self.shift_factors,
+        )
+        return out
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(
+            f"MasterCurve is immutable: cannot set {name!r} (build a new curve instead)"
+        )
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        public = {
+            k: getattr(self, k) for k in ("payne", "strain_amplitude", "fit", "shift_factors")
+        }
+        return (
+            _rebuild,
+            (self._recipe, self.t_ref, self.shift, self.kind, self.extrapolate, public),
+        )
 
     def with_payne(self, payne: Kraus, amplitude: float) -> MasterCurve:
         """The same curve at the strain amplitude ``amplitude`` by a Payne-effect correction.
@@ -192,12 +242,8 @@ class MasterCurve:
             ) from None
         if not (np.isfinite(a) and a >= 0.0):
             raise InvalidParameterError(f"amplitude must be finite and >= 0, got {amplitude!r}")
-        kernel = self._kernel.with_scale(
-            float(payne.storage_factor(a)), float(payne.loss_factor(a))
-        )
-        out = MasterCurve._new(kernel, self.t_ref, self.shift, self.kind, self.extrapolate)
-        out.payne, out.strain_amplitude = payne, a
-        out.fit, out.shift_factors = self.fit, self.shift_factors
+        out = self._then("scale", float(payne.storage_factor(a)), float(payne.loss_factor(a)))
+        out._set(payne=payne, strain_amplitude=a)
         return out
 
     @classmethod
@@ -273,10 +319,9 @@ class MasterCurve:
         omega = 2.0 * np.pi * f if unit == "Hz" else f
         if modulus == "tensile":
             gp, gpp = gp / 3.0, gpp / 3.0
-        kernel = _core.MasterCurveKernel.table(
-            omega, gp, gpp, bool(extrapolate), tr, None if s is None else s._kernel
-        )
-        return cls._new(kernel, tr, s, "table", bool(extrapolate))
+        args = (omega, gp, gpp, bool(extrapolate), tr)
+        kernel = _core.MasterCurveKernel.table(*args, None if s is None else s._kernel)
+        return cls._new(kernel, tr, s, "table", bool(extrapolate), (("table", args),))
 
     @classmethod
     def from_prony(
@@ -319,8 +364,9 @@ class MasterCurve:
         s = as_shift(shift)
         g = as_float_array("g_i", g_i, ndim=(1,), allow_empty=True)
         tau = as_float_array("tau_i", tau_i, ndim=(1,), allow_empty=True)
-        kernel = _core.MasterCurveKernel.prony(g0, g, tau, tr, None if s is None else s._kernel)
-        return cls._new(kernel, tr, s, "prony", True)
+        args = (g0, g, tau, tr)
+        kernel = _core.MasterCurveKernel.prony(*args, None if s is None else s._kernel)
+        return cls._new(kernel, tr, s, "prony", True, (("prony", args),))
 
     @classmethod
     def fit_prony(
@@ -341,7 +387,8 @@ class MasterCurve:
 
         The relaxation times are fixed, log-spaced from 1/ω_max to 1/ω_min of the data and
         one decade beyond each end (a Maxwell term shapes the moduli about a decade either
-        side of ω = 1/τ), with ``terms_per_decade`` per decade (both ends included); G∞ ≥ 0 and g_i ≥ 0 minimise
+        side of ω = 1/τ), with ``terms_per_decade`` per decade (both ends included); G∞ ≥ 0
+        and g_i ≥ 0 minimise
 
         .. math::
 
@@ -621,3 +668,22 @@ class MasterCurve:
         if self.omega_range is not None:
             rng = f", omega {self.omega_range[0]:.3g} … {self.omega_range[1]:.3g} rad/s"
         return f"MasterCurve({self.kind}, t_ref={self.t_ref:g} °C{rng}, shift={self.shift!r})"
+
+
+def _rebuild(
+    recipe: tuple[tuple[str, tuple[Any, ...]], ...],
+    t_ref: float,
+    shift: Shift | None,
+    kind: str,
+    ext: bool,
+    public: dict[str, Any],
+) -> MasterCurve:
+    """A curve from its recipe (the constructor's arguments and the later steps): unpickling."""
+    (base, args), *steps = recipe
+    make: Any = _core.MasterCurveKernel.table if base == "table" else _core.MasterCurveKernel.prony
+    kernel = make(*args, None if shift is None else shift._kernel)
+    for step, a in steps:
+        kernel = getattr(kernel, f"with_{step}")(*a)
+    obj = MasterCurve._new(kernel, t_ref, shift, kind, ext, recipe)
+    obj._set(**public)
+    return obj

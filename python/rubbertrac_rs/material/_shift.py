@@ -106,6 +106,14 @@ class _ShiftBase:
 
     _kernel: _core.ShiftFunction
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # A law is rebuilt from its parameters (the compiled kernel is not picklable); how it
+        # was fitted travels as state.
+        import dataclasses
+
+        args = tuple(getattr(self, f.name) for f in dataclasses.fields(self) if f.init)  # type: ignore[arg-type]
+        return (_restore_law, (type(self), args, getattr(self, "fitted", None)))
+
     def log_at(self, T: ArrayLike) -> Any:
         """log10 a_T at the temperatures ``T`` (°C), broadcasting like a NumPy ufunc.
 
@@ -351,6 +359,9 @@ class ShiftTable(_ShiftBase):
         obj._init(kernel)
         return obj
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (ShiftTable, (self.temperature.copy(), self.log10_at.copy()))
+
     def with_reference(self, t_ref: float) -> ShiftTable:
         """The table less log10 a_T(t_ref), so that a_T(t_ref) = 1; ``t_ref`` inside the table."""
         return ShiftTable._from_kernel(self._kernel.with_reference(finite("t_ref", t_ref)))
@@ -378,3 +389,10 @@ def as_shift(shift: Any) -> Shift | None:
         "shift must be None, a WLF, Arrhenius or ShiftTable, or a table (T, log10_aT) of two "
         f"arrays or an (n, 2) array; got {type(shift).__name__}"
     )
+
+
+def _restore_law(cls: type, args: tuple[Any, ...], fitted: Any) -> Any:
+    """A WLF or Arrhenius law from its parameters and fit (unpickling)."""
+    law = cls(*args)
+    object.__setattr__(law, "fitted", fitted)
+    return law
