@@ -63,8 +63,11 @@ def representative_compound() -> MasterCurve:
       20 °C) and 0.7 GPa in the glassy limit;
     * a relaxation spectrum g_i ∝ τ_i^(−0.3) above a glassy edge at τ = 10⁻¹² s (at 20 °C)
       and a floor of slowly relaxing terms (a filler network), which put the maximum of G″
-      in a 10 Hz temperature sweep near −50 °C and that of tan δ about 8 K higher, with
-      tan δ about 0.2 at 0 °C and below 0.1 at 60 °C (10 Hz).
+      in a 10 Hz temperature sweep near −50 °C and that of tan δ (0.50) about 8 K higher,
+      with tan δ about 0.23 at 0 °C and 0.08 at 60 °C (10 Hz). These two are on the low
+      side for a carbon-black E-SBR (typically 0.6–1.0 at the peak and 0.1–0.2 at 60 °C),
+      closer to a low-rolling-resistance tread: a single power-law spectrum with a flat
+      floor cannot raise the 60 °C value without lifting it above the 0 °C one.
 
     These properties are checked by the tests (tests/test_material.py). Every parameter is a
     named constant in ``rubbertrac_rs/material/_compound.py``. For friction numbers about a
