@@ -451,18 +451,21 @@ impl MasterCurve {
                 ),
             ));
         }
+        let omega_ok = |w: &f64| w.is_finite() && *w > 0.0;
+        let omega_error = |i: usize| {
+            Error::data("omega", format!("value {} at index {i}; must be finite and > 0 (rad/s)", omega[i]))
+        };
+        // Scalar operands are checked once here; arrays chunk by chunk below, each chunk
+        // before any work on it (its operands then sit in cache for the computation).
+        if omega.len() == 1 && !omega_ok(&omega[0]) {
+            return Err(omega_error(0));
+        }
+        if temperature.len() == 1 {
+            self.check_temperature(temperature[0]).map_err(|e| shift::at_index(e, 0))?;
+        }
         crate::parallel::install(|| {
-            if let Some(i) = crate::parallel::first_failing(omega, |w| w.is_finite() && *w > 0.0) {
-                return Err(Error::data(
-                    "omega",
-                    format!("value {} at index {i}; must be finite and > 0 (rad/s)", omega[i]),
-                ));
-            }
-            if let Some(i) = crate::parallel::first_failing(temperature, |&t| self.admits(t)) {
-                self.check_temperature(temperature[i]).map_err(|e| shift::at_index(e, i))?;
-            }
             let scalar_t = (temperature.len() == 1).then(|| self.log_at(temperature[0]));
-            {
+            let issues = {
                 // Chunks of every output, walked together.
                 let mut out_chunks: Vec<_> =
                     outs.iter_mut().map(|v| v.chunks_mut(MATERIAL_PAR_CHUNK)).collect();
@@ -471,54 +474,79 @@ impl MasterCurve {
                     let outs: Vec<&mut [f64]> = out_chunks.iter_mut().filter_map(|it| it.next()).collect();
                     jobs.push((c * MATERIAL_PAR_CHUNK, flag_chunk, outs));
                 }
-                jobs.into_par_iter().for_each(|(start, flag_chunk, mut outs)| {
-                    // A Prony series never sets a flag: clear the chunk once.
-                    flag_chunk.fill(false);
-                    // Blocks of PRONY_BLOCK points: operands gathered (broadcast, shifted),
-                    // moduli by the block kernel, then each quantity over the block.
-                    let (mut w, mut la) = ([0.0; PRONY_BLOCK], [0.0; PRONY_BLOCK]);
-                    for (b, flags) in flag_chunk.chunks_mut(PRONY_BLOCK).enumerate() {
-                        let (j0, m) = (b * PRONY_BLOCK, flags.len());
-                        let i0 = start + j0;
-                        if omega.len() == 1 {
-                            w = [omega[0]; PRONY_BLOCK];
-                        } else {
-                            w[..m].copy_from_slice(&omega[i0..i0 + m]);
-                        }
-                        match scalar_t {
-                            Some(l) => la = [l; PRONY_BLOCK],
-                            None => self.log_at_into(&temperature[i0..i0 + m], &mut la[..m]),
-                        }
-                        let (mut gp, mut gpp) = self.block(&w, &la, m, flags);
-                        if self.vertical.is_some() {
-                            for j in 0..m {
-                                let tj = temperature[if temperature.len() == 1 { 0 } else { i0 + j }];
-                                let b = self.vertical_factor(tj);
-                                (gp[j], gpp[j]) = (gp[j] * b, gpp[j] * b);
+                jobs.into_par_iter()
+                    .map(|(start, flag_chunk, mut outs)| {
+                        let len = flag_chunk.len();
+                        if omega.len() > 1 {
+                            if let Some(j) = first_bad(&omega[start..start + len], omega_ok) {
+                                return Issues { omega: Some(start + j), ..Issues::default() };
                             }
                         }
-                        for (q, o) in quantities.iter().zip(outs.iter_mut()) {
-                            q.fill(&gp[..m], &gpp[..m], &mut o[j0..j0 + m]);
+                        if temperature.len() > 1 {
+                            if let Some(j) = first_bad(&temperature[start..start + len], |t| self.admits(*t))
+                            {
+                                return Issues { temperature: Some(start + j), ..Issues::default() };
+                            }
                         }
-                    }
-                });
+                        // A Prony series never sets a flag: clear the chunk once.
+                        flag_chunk.fill(false);
+                        let mut issues = Issues::default();
+                        // Blocks of PRONY_BLOCK points: operands gathered (broadcast, shifted),
+                        // moduli by the block kernel, then each quantity over the block.
+                        let (mut w, mut la) = ([0.0; PRONY_BLOCK], [0.0; PRONY_BLOCK]);
+                        for (b, flags) in flag_chunk.chunks_mut(PRONY_BLOCK).enumerate() {
+                            let (j0, m) = (b * PRONY_BLOCK, flags.len());
+                            let i0 = start + j0;
+                            if omega.len() == 1 {
+                                w = [omega[0]; PRONY_BLOCK];
+                            } else {
+                                w[..m].copy_from_slice(&omega[i0..i0 + m]);
+                            }
+                            match scalar_t {
+                                Some(l) => la = [l; PRONY_BLOCK],
+                                None => self.log_at_into(&temperature[i0..i0 + m], &mut la[..m]),
+                            }
+                            let (mut gp, mut gpp) = self.block(&w, &la, m, flags);
+                            if self.vertical.is_some() {
+                                for j in 0..m {
+                                    let tj = temperature[if temperature.len() == 1 { 0 } else { i0 + j }];
+                                    let b = self.vertical_factor(tj);
+                                    (gp[j], gpp[j]) = (gp[j] * b, gpp[j] * b);
+                                }
+                            }
+                            for (k, (q, o)) in quantities.iter().zip(outs.iter_mut()).enumerate() {
+                                let o = &mut o[j0..j0 + m];
+                                q.fill(&gp[..m], &gpp[..m], o);
+                                // An overflowed value (a far extrapolation, a shift of hundreds
+                                // of decades) or an underflow into a division by zero.
+                                if issues.output.is_none() {
+                                    if let Some(j) = first_bad(o, |v| v.is_finite()) {
+                                        issues.output = Some((i0 + j, k));
+                                    }
+                                }
+                            }
+                        }
+                        issues
+                    })
+                    .reduce(Issues::default, Issues::first)
+            };
+            if let Some(i) = issues.omega {
+                return Err(omega_error(i));
             }
-            // A value that overflowed (a far extrapolation, a shift of hundreds of decades) or
-            // underflowed into a division by zero is refused, never returned.
-            for (q, o) in quantities.iter().zip(outs.iter()) {
-                if let Some(i) = crate::parallel::first_failing(o, |v| v.is_finite()) {
-                    let w = omega[if omega.len() == 1 { 0 } else { i }];
-                    let tt = temperature[if temperature.len() == 1 { 0 } else { i }];
-                    return Err(Error::data(
-                        "omega",
-                        format!(
-                            "at index {i}, ω = {w:e} rad/s and T = {tt} °C: {q:?} is {} (the \
-                             reduced frequency ω a_T lies where the curve's values over- or \
-                             underflow)",
-                            o[i]
-                        ),
-                    ));
-                }
+            if let Some(i) = issues.temperature {
+                self.check_temperature(temperature[i]).map_err(|e| shift::at_index(e, i))?;
+            }
+            if let Some((i, k)) = issues.output {
+                let w = omega[if omega.len() == 1 { 0 } else { i }];
+                let tt = temperature[if temperature.len() == 1 { 0 } else { i }];
+                return Err(Error::data(
+                    "omega",
+                    format!(
+                        "at index {i}, ω = {w:e} rad/s and T = {tt} °C: {:?} is {} (the reduced \
+                         frequency ω a_T lies where the curve's values over- or underflow)",
+                        quantities[k], outs[k][i]
+                    ),
+                ));
             }
             if let Source::Table(t) = &self.source {
                 if !t.extrapolate() {
@@ -541,6 +569,43 @@ impl MasterCurve {
             }
             Ok(())
         })
+    }
+}
+
+/// The first index of `data` failing `ok`: a branch-free pass first (it vectorises), the
+/// position only when something failed.
+#[inline]
+fn first_bad<T>(data: &[T], ok: impl Fn(&T) -> bool) -> Option<usize> {
+    if data.iter().fold(true, |acc, x| acc & ok(x)) {
+        None
+    } else {
+        data.iter().position(|x| !ok(x))
+    }
+}
+
+/// The first problem found in each class over the chunks of [`MasterCurve::evaluate_into`].
+#[derive(Debug, Default, Clone, Copy)]
+struct Issues {
+    omega: Option<usize>,
+    temperature: Option<usize>,
+    /// (point, quantity) of a non-finite output.
+    output: Option<(usize, usize)>,
+}
+
+impl Issues {
+    fn first(a: Self, b: Self) -> Self {
+        fn min<T: Ord + Copy>(x: Option<T>, y: Option<T>) -> Option<T> {
+            match (x, y) {
+                (Some(x), Some(y)) => Some(x.min(y)),
+                (x, None) => x,
+                (None, y) => y,
+            }
+        }
+        Issues {
+            omega: min(a.omega, b.omega),
+            temperature: min(a.temperature, b.temperature),
+            output: min(a.output, b.output),
+        }
     }
 }
 
