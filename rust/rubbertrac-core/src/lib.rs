@@ -10,6 +10,9 @@
 //! * [`surface`] — profiles and scans of a road track: height-difference correlation (Eq. 7),
 //!   power spectrum (Eq. 9), self-affine fits (Eqs. 8–9), height and summit distributions,
 //!   preprocessing and synthesis.
+//! * [`material`] — viscoelastic master curves and shift functions.
+//! * [`tire`] — the non-Amontons brush model: μ–slip curves (Sect. 4, Eqs. 18–42) and slip
+//!   kinematics (Eq. 1).
 //!
 //! All quantities are SI (metres, pascals, seconds).
 #![warn(missing_docs)]
@@ -19,6 +22,7 @@ pub mod fft;
 pub mod material;
 pub mod parallel;
 pub mod surface;
+pub mod tire;
 pub mod tolerances;
 
 pub use error::{Error, Result};

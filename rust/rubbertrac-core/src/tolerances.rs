@@ -211,3 +211,53 @@ pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;
 /// Above this ωτ a Maxwell term of [`crate::material`]'s Prony series is taken as (g, g/(ωτ)):
 /// (ωτ)² would overflow near 1.3e154, and 1/(1 + (ωτ)²) is below 1e-200 long before.
 pub const PRONY_LARGE_X: f64 = 1e100;
+
+/// Slips per rayon task of the tire kernels ([`crate::tire`]): ~50 ns each, so a task is
+/// ~0.2 ms, far above rayon's scheduling cost.
+pub const TIRE_PAR_CHUNK: usize = 4096;
+
+/// Step cap of Newton's iteration for the brush breakaway point ([`crate::tire::brush`]). The
+/// iteration descends monotonically from the asymptote and converges quadratically; measured,
+/// it needs ≤ 6 steps (n in (0, 1), r_a over 10^±300), so 100 is never reached in practice.
+pub const BRUSH_ROOT_MAX_ITER: usize = 100;
+
+/// Newton's iteration for the breakaway point stops when a step changes u = ln α by at most
+/// this × max(1, |u|): a few ulps, i.e. α to rounding.
+pub const BRUSH_ROOT_UTOL: f64 = 4.0 * f64::EPSILON;
+
+/// Terms of the Chebyshev expansion of x^(−a) B(x; a, a) on [0, 1/2]
+/// ([`crate::tire::beta`]): the series converges like (3 + √8)^(−k), 26 terms reach 1e-19.
+pub const BETA_CHEBYSHEV_TERMS: usize = 26;
+
+/// Cap on the terms of the power series of B(x; a, a) that builds the expansion (x ≤ 1/2:
+/// terms fall like 2^(−k); ~60 reach rounding).
+pub const BETA_SERIES_TERMS: usize = 400;
+
+/// Scan points of the first-crossing search of the general brush breakaway point
+/// ([`crate::tire::general`]), uniform in t = ln(x/(1 − x)) on ±[`GENERAL_SCAN_LOGIT`]: cells of
+/// Δt = 0.125, i.e. Δx/x ≈ 0.125 near the ends and Δx ≈ 0.03 in the middle.
+pub const GENERAL_SCAN_POINTS: usize = 641;
+
+/// Half-width of the scan in t = ln(x/(1 − x)): x from 4e-18 to 1 − 4e-18.
+pub const GENERAL_SCAN_LOGIT: f64 = 40.0;
+
+/// The Illinois refinement of the general breakaway point stops when its bracket in t is this
+/// relative width.
+pub const GENERAL_ROOT_TTOL: f64 = 1e-15;
+
+/// Step cap of the Illinois refinement (it converges superlinearly; ~10 steps in practice).
+pub const GENERAL_ROOT_MAX_ITER: usize = 200;
+
+/// Below the scan the breakaway point is bisected in ln x down to this; a static limit still
+/// below the stick stress there means full sliding (α_a = 0).
+pub const GENERAL_MIN_LN_X: f64 = -700.0;
+
+/// Step of the tanh–sinh quadrature of the sliding force of the general brush model.
+pub const GENERAL_DE_STEP: f64 = 1.0 / 32.0;
+
+/// Range |τ| ≤ this of the tanh–sinh quadrature: the end nodes are 2e-23 from the ends of the
+/// sliding zone, where a (1 − x)^(1−n) integrand has no weight left.
+pub const GENERAL_DE_TMAX: f64 = 3.5;
+
+/// A tabulated law covers the patch when its last pressure is at least p_m (1 − this).
+pub const GENERAL_PM_COVER_RTOL: f64 = 1e-9;

@@ -1,0 +1,223 @@
+//! The breakaway point and μ(S) of the non-Amontons brush model (Eqs. 18–34, MODEL.md §6).
+//!
+//! Along the contact x = ξ/l ∈ [0, 1] the pressure is p = 4 p_m x(1 − x) (Eq. 18). A bristle
+//! sticks from the leading edge while its stress k_x S_a ξ (Eq. 19) is below the static limit
+//! μ_s (p/p_m)^(−n) p, and slides behind the breakaway point a = α_a l under the kinetic stress
+//! μ_0 (p/p_m)^(−n) p (Eqs. 21–23). With r_a = S_a/S*_aC (Eq. 31) the breakaway condition
+//! (Eq. 28 as MODEL.md §6 reads it, consistent with Eqs. 30–34) is
+//!
+//! ```text
+//! ¼ [4 α_a (1 − α_a)]^(1−n) = r_a α_a   ⇔   r_a (4 α_a)^n = (1 − α_a)^(1−n).
+//! ```
+//!
+//! * n = 0: α_s = 1 − α_a = min(r_a, 1) (Eq. 30): full sliding from r_a = 1, i.e. S = S*_C.
+//! * n = 1/3: α_a² − (r³ + 2) α_a + 1 = 0, r³ = 4 r_a³ (Eq. 33), smaller root (Eq. 34), taken
+//!   as 2/(r³ + 2 + √(r³(r³ + 4))) so that neither α_a nor α_s = 1 − α_a cancels.
+//! * any 0 < n < 1: the equation in logarithms, `n ln(4α_a) + ln r_a = (1 − n) ln(1 − α_a)`,
+//!   has exactly one root in (0, 1) for every finite r_a > 0 (the left side increases, the right
+//!   decreases in α_a): the patch never slides entirely before S = 1 (the paper's main result).
+//!   It is solved for the smaller of α_a, α_s, whose logarithm u makes both sides of the form
+//!   Φ(u) = c₁ u − c₂ ln(1 − eᵘ) − K, u ≤ −ln 2: Φ increases and is convex, so Newton's method
+//!   started at the asymptote u₀ = K/c₁ (where Φ ≥ 0) descends monotonically onto the root
+//!   without overshoot — a bracketed iteration by construction, with the bracket
+//!   [(K − c₂ ln 2)/c₁, min(u₀, −ln 2)] checked on every step.
+//!
+//! The force (Eq. 27, with the beta function B(2 − n, 2 − n) = Γ(2 − n)²/Γ(4 − 2n)) divided by
+//! F_z = (2/3) w p_m l (Eq. 24) is
+//!
+//! ```text
+//! μ/μ_0 = 3γ r_a α_a² + (3/2) 4^(1−n) [B(2 − n, 2 − n) − B(α_a; 2 − n, 2 − n)],   γ = μ_s/μ_0,
+//! ```
+//!
+//! and the stick term is evaluated as 3γ 4^(−n) α_a^(2−n) α_s^(1−n) (the breakaway condition
+//! substituted for r_a), which stays finite up to S = 1 where r_a = ∞ and α_a = 0.
+
+use crate::error::{Error, Result};
+use crate::tire::beta::SymmetricBeta;
+use crate::tolerances::{BRUSH_ROOT_MAX_ITER, BRUSH_ROOT_UTOL};
+
+/// The exponent n = 1/3 (Hertzian asperities) for which Eq. 34 is used; compared exactly.
+pub const N_HERTZ: f64 = 1.0 / 3.0;
+
+/// The split of the contact at the breakaway point, each share with its logarithm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Breakaway {
+    /// Adhesion ratio α_a = a/l (stick share of the contact length).
+    pub adhesion: f64,
+    /// Sliding ratio α_s = 1 − α_a.
+    pub sliding: f64,
+    /// ln α_a (−∞ when α_a = 0).
+    pub ln_adhesion: f64,
+    /// ln α_s (−∞ when α_s = 0).
+    pub ln_sliding: f64,
+}
+
+impl Breakaway {
+    /// From the smaller share given by its logarithm `u ≤ −ln 2`; `small_is_sliding` says which.
+    #[inline]
+    fn from_small(u: f64, small_is_sliding: bool) -> Self {
+        let small = u.exp();
+        let large = 1.0 - small;
+        let ln_large = (-small).ln_1p();
+        if small_is_sliding {
+            Breakaway { adhesion: large, sliding: small, ln_adhesion: ln_large, ln_sliding: u }
+        } else {
+            Breakaway { adhesion: small, sliding: large, ln_adhesion: u, ln_sliding: ln_large }
+        }
+    }
+
+    /// Free rolling: the whole contact sticks.
+    const STICK: Breakaway =
+        Breakaway { adhesion: 1.0, sliding: 0.0, ln_adhesion: 0.0, ln_sliding: f64::NEG_INFINITY };
+    /// The whole contact slides.
+    const SLIDE: Breakaway =
+        Breakaway { adhesion: 0.0, sliding: 1.0, ln_adhesion: f64::NEG_INFINITY, ln_sliding: 0.0 };
+}
+
+/// ln r_a = ln(S_a/S*_aC) for a slip S in [0, 1]: −∞ at S = 0, +∞ at S = 1.
+#[inline]
+pub fn ln_ratio(slip: f64, ln_critical_adhesional_slip: f64) -> f64 {
+    slip.ln() - (-slip).ln_1p() - ln_critical_adhesional_slip
+}
+
+/// The breakaway point for exponent `n` in [0, 1) at ln r_a (`±∞` allowed: S = 1 or S = 0).
+///
+/// # Errors
+/// [`Error::NoConvergence`] if Newton's iteration (general n) did not meet
+/// [`BRUSH_ROOT_UTOL`] in [`BRUSH_ROOT_MAX_ITER`] steps — not observed; it would mean rounding
+/// trouble, and is reported rather than returned as a number.
+#[inline]
+pub fn breakaway(n: f64, ln_ra: f64) -> Result<Breakaway> {
+    if ln_ra == f64::NEG_INFINITY {
+        return Ok(Breakaway::STICK);
+    }
+    if ln_ra == f64::INFINITY {
+        return Ok(Breakaway::SLIDE);
+    }
+    if n == 0.0 {
+        return Ok(breakaway_amontons(ln_ra));
+    }
+    if n == N_HERTZ {
+        return Ok(breakaway_hertz(ln_ra));
+    }
+    breakaway_newton(n, ln_ra)
+}
+
+/// n = 0 (Eq. 30): α_s = min(r_a, 1).
+#[inline]
+pub fn breakaway_amontons(ln_ra: f64) -> Breakaway {
+    if ln_ra >= 0.0 {
+        Breakaway::SLIDE
+    } else if ln_ra <= -std::f64::consts::LN_2 {
+        Breakaway::from_small(ln_ra, true)
+    } else {
+        let s = ln_ra.exp();
+        Breakaway { adhesion: 1.0 - s, sliding: s, ln_adhesion: (-s).ln_1p(), ln_sliding: ln_ra }
+    }
+}
+
+/// n = 1/3 (Eq. 34): α_a = 2/(r³ + 2 + √(r³(r³ + 4))), α_s = (r³ + √(r³(r³ + 4)))/(same).
+#[inline]
+pub fn breakaway_hertz(ln_ra: f64) -> Breakaway {
+    let ln_r3 = 4f64.ln() + 3.0 * ln_ra;
+    if ln_r3 > 600.0 {
+        // α_a = 1/r³ − 1/r⁹ + …: the first term is exact in double precision.
+        return Breakaway::from_small(-ln_r3, false);
+    }
+    if ln_r3 < -600.0 {
+        // α_s = √r³ − r³/2 + …: the first term is exact in double precision.
+        return Breakaway::from_small(0.5 * ln_r3, true);
+    }
+    let r3 = ln_r3.exp();
+    let root = (r3 * (r3 + 4.0)).sqrt();
+    let den = r3 + 2.0 + root;
+    let (a, s) = (2.0 / den, (r3 + root) / den);
+    Breakaway { adhesion: a, sliding: s, ln_adhesion: a.ln(), ln_sliding: s.ln() }
+}
+
+/// Any 0 < n < 1: Newton's method on Φ(u) = c₁ u − c₂ ln(1 − eᵘ) − K for the smaller share
+/// (module docs).
+pub fn breakaway_newton(n: f64, ln_ra: f64) -> Result<Breakaway> {
+    let c = n * 4f64.ln() + ln_ra;
+    // r_a ≤ 1/2 ⇔ α_s ≤ 1/2: solve for u = ln α_s, else for u = ln α_a.
+    let small_is_sliding = ln_ra <= -std::f64::consts::LN_2;
+    let (c1, c2, k) = if small_is_sliding { (1.0 - n, n, c) } else { (n, 1.0 - n, -c) };
+    let lo = (k - c2 * std::f64::consts::LN_2) / c1;
+    let mut u = (k / c1).min(-std::f64::consts::LN_2);
+    for _ in 0..BRUSH_ROOT_MAX_ITER {
+        let e = u.exp();
+        let l1 = (-e).ln_1p();
+        let phi = c1 * u - c2 * l1 - k;
+        if phi <= 0.0 {
+            // The root, to rounding (Φ is convex: the iterates approach from Φ > 0).
+            return Ok(Breakaway::from_small(u, small_is_sliding));
+        }
+        let dphi = c1 + c2 * e / (1.0 - e);
+        let step = phi / dphi;
+        let next = (u - step).max(lo);
+        if (u - next).abs() <= BRUSH_ROOT_UTOL * u.abs().max(1.0) {
+            return Ok(Breakaway::from_small(next, small_is_sliding));
+        }
+        u = next;
+    }
+    Err(Error::NoConvergence {
+        method: "brush breakaway (Newton in ln α)",
+        reason: format!(
+            "n = {n}, ln r_a = {ln_ra}: no convergence in {BRUSH_ROOT_MAX_ITER} steps, last u = {u}"
+        ),
+    })
+}
+
+/// μ/μ_0 of the power-law brush model for one exponent n and ratio γ (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PowerLawForce {
+    n: f64,
+    beta: SymmetricBeta,
+    /// 3γ 4^(−n).
+    stick: f64,
+    /// (3/2) 4^(1−n).
+    slide: f64,
+}
+
+impl PowerLawForce {
+    /// For `n` in [0, 1) and γ = μ_s/μ_0 > 0 (checked by the caller).
+    pub fn new(n: f64, gamma: f64) -> Self {
+        let four_n = 4f64.powf(n);
+        PowerLawForce {
+            n,
+            beta: SymmetricBeta::new(2.0 - n),
+            stick: 3.0 * gamma / four_n,
+            slide: 6.0 / four_n,
+        }
+    }
+
+    /// The beta function of the sliding term, a = 2 − n.
+    pub fn beta(&self) -> &SymmetricBeta {
+        &self.beta
+    }
+
+    /// The stick term 3γ r_a α_a² of μ/μ_0.
+    #[inline]
+    pub fn stick_term(&self, b: &Breakaway) -> f64 {
+        let n = self.n;
+        self.stick * ((2.0 - n) * b.ln_adhesion + (1.0 - n) * b.ln_sliding).exp()
+    }
+
+    /// The sliding term (3/2) 4^(1−n) ∫_{α_a}^1 (x(1 − x))^(1−n) dx of μ/μ_0.
+    #[inline]
+    pub fn slide_term(&self, b: &Breakaway) -> f64 {
+        // ∫_{α_a}^1 = B(α_s; a, a) by the symmetry x → 1 − x.
+        self.slide * self.beta.lower(b.sliding, b.ln_sliding, b.adhesion, b.ln_adhesion)
+    }
+
+    /// μ/μ_0 at the breakaway point `b`.
+    #[inline]
+    pub fn mu_ratio(&self, b: &Breakaway) -> f64 {
+        self.stick_term(b) + self.slide_term(b)
+    }
+
+    /// μ/μ_0 of the locked wheel (S = 1, full sliding): (3/2) 4^(1−n) B(2 − n, 2 − n).
+    pub fn locked(&self) -> f64 {
+        self.slide * self.beta.complete()
+    }
+}

@@ -1,0 +1,344 @@
+//! The non-Amontons brush model of a tire's longitudinal force–slip curve (MODEL.md §5–6,
+//! Sect. 4 of the paper).
+//!
+//! A tire of load F_z (N), contact length l (m), width w (m) and tread stiffness k_x per unit
+//! area (N/m³) has the parabolic pressure p(x) = 4 p_m x(1 − x), x = ξ/l (Eq. 18), with
+//! p_m = 3F_z/(2wl) (Eq. 25), the slip stiffness C_s = w l² k_x/2 (Eq. 29), the critical
+//! adhesional slip S*_aC = 3μ_s F_z/C_s (Eq. 31) and the critical slip
+//! S*_C = S*_aC/(1 + S*_aC) (Eq. 36). Slip S = (v_x − v_c)/v_x ∈ [0, 1] (1: locked wheel) and
+//! the adhesional slip S_a = S/(1 − S) (Eq. 20).
+//!
+//! * [`brush`] — the breakaway point α_a(S) and μ(S) for μ_k = μ_0 (p/p_m)^(−n) (Eqs. 27–34),
+//!   with [`BrushTire::curve`] over slip arrays in parallel and [`BrushTire::peak`].
+//! * [`beta`] — the incomplete beta function of the sliding force (Eq. 27).
+//! * [`published`] — the curves f₁ (Eq. 35) and f₂ (Eq. 41) as the paper prints them.
+//! * [`general`] — any tabulated local law μ(p) (or μ(p, v_s) per slip), integrated over the
+//!   patch.
+//! * [`kinematics`] — slip from speeds, slip velocity and its shares (Eq. 1).
+
+pub mod beta;
+pub mod brush;
+pub mod general;
+pub mod kinematics;
+pub mod published;
+
+use rayon::prelude::*;
+
+use crate::error::{check_positive, Error, Result};
+use crate::parallel;
+use crate::tolerances::TIRE_PAR_CHUNK;
+use brush::{breakaway, ln_ratio, Breakaway, PowerLawForce};
+
+/// The tire of the brush model: geometry, stiffness and the power-law local friction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BrushTire {
+    load: f64,
+    contact_length: f64,
+    width: f64,
+    kx: f64,
+    mu0: f64,
+    mu_s: f64,
+    n: f64,
+    force: PowerLawForce,
+}
+
+/// μ(S) and its parts at every slip of a [`BrushTire::curve`] call.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Curve {
+    /// μ = F_x/F_z.
+    pub mu: Vec<f64>,
+    /// F_x in N.
+    pub force: Vec<f64>,
+    /// Adhesion ratio α_a = a/l.
+    pub adhesion_ratio: Vec<f64>,
+    /// Sliding ratio α_s = 1 − α_a.
+    pub sliding_ratio: Vec<f64>,
+    /// Adhesional slip S_a = S/(1 − S) (Eq. 20; +∞ at S = 1).
+    pub adhesional_slip: Vec<f64>,
+}
+
+impl Curve {
+    /// Zeroed outputs for `len` slips.
+    pub fn zeros(len: usize) -> Self {
+        Curve {
+            mu: vec![0.0; len],
+            force: vec![0.0; len],
+            adhesion_ratio: vec![0.0; len],
+            sliding_ratio: vec![0.0; len],
+            adhesional_slip: vec![0.0; len],
+        }
+    }
+}
+
+/// The maximum of μ(S) ([`BrushTire::peak`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    /// The slip of the maximum (the first slip where it is reached).
+    pub slip: f64,
+    /// μ at the maximum.
+    pub mu: f64,
+    /// α_a at the maximum.
+    pub adhesion_ratio: f64,
+    /// α_s at the maximum.
+    pub sliding_ratio: f64,
+    /// Whether the maximum lies inside (0, 1) with μ falling after it; false when μ rises up to
+    /// full sliding (n = 0: reached at S*_C and kept; n > 0: at the locked wheel S = 1).
+    pub interior: bool,
+    /// The slip of full sliding (α_a = 0) if below 1: S*_C for n = 0, none for n > 0.
+    pub critical_slip: Option<f64>,
+}
+
+/// Checks that every slip lies in [0, 1] (NaN refused), naming the first offender.
+pub fn check_slips(name: &'static str, slip: &[f64]) -> Result<()> {
+    match slip.par_iter().position_first(|s| !(0.0..=1.0).contains(s)) {
+        None => Ok(()),
+        Some(i) => Err(Error::data(
+            name,
+            format!(
+                "value {} at index {i} is not a slip in [0, 1] (S = (v_x − v_c)/v_x, 1 = locked wheel)",
+                slip[i]
+            ),
+        )),
+    }
+}
+
+/// Checks the load exponent n of μ_k = μ_0 (p/p_m)^(−n): 0 ≤ n < 1.
+pub fn check_exponent(name: &'static str, n: f64) -> Result<f64> {
+    if n.is_finite() && (0.0..1.0).contains(&n) {
+        Ok(n)
+    } else {
+        Err(Error::parameter(name, n, "in [0, 1)"))
+    }
+}
+
+/// S_a = S/(1 − S) (Eq. 20), +∞ at S = 1.
+#[inline]
+pub fn adhesional_slip(slip: f64) -> f64 {
+    if slip >= 1.0 {
+        f64::INFINITY
+    } else {
+        slip / (1.0 - slip)
+    }
+}
+
+impl BrushTire {
+    /// A tire of `load` F_z (N), `contact_length` l (m), `width` w (m), tread stiffness `kx`
+    /// (N/m³), kinetic coefficient `mu0` at p = p_m, static coefficient `mu_s` and load
+    /// exponent `n` in [0, 1).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a value that is not finite and > 0 (n: not in [0, 1)).
+    pub fn new(
+        load: f64,
+        contact_length: f64,
+        width: f64,
+        kx: f64,
+        mu0: f64,
+        mu_s: f64,
+        n: f64,
+    ) -> Result<Self> {
+        check_positive("load", load)?;
+        check_positive("contact_length", contact_length)?;
+        check_positive("width", width)?;
+        check_positive("kx", kx)?;
+        check_positive("mu0", mu0)?;
+        check_positive("mu_s", mu_s)?;
+        check_exponent("n", n)?;
+        let tire = BrushTire {
+            load,
+            contact_length,
+            width,
+            kx,
+            mu0,
+            mu_s,
+            n,
+            force: PowerLawForce::new(n, mu_s / mu0),
+        };
+        // Derived quantities must be finite (C_s overflows for kx ~ 1e308, S*_aC underflows…).
+        let derived = [
+            ("p_m", tire.peak_pressure()),
+            ("C_s", tire.slip_stiffness()),
+            ("S*_aC", tire.critical_adhesional_slip()),
+        ];
+        if let Some((what, v)) = derived.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
+            return Err(Error::parameter(
+                "load, contact_length, width, kx, mu_s",
+                format!("values giving {what} = {v}"),
+                "such that p_m, C_s and S*_aC are finite and > 0",
+            ));
+        }
+        Ok(tire)
+    }
+
+    /// Load F_z, N.
+    pub fn load(&self) -> f64 {
+        self.load
+    }
+    /// Contact length l, m.
+    pub fn contact_length(&self) -> f64 {
+        self.contact_length
+    }
+    /// Contact width w, m.
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+    /// Tread stiffness per unit area k_x, N/m³.
+    pub fn kx(&self) -> f64 {
+        self.kx
+    }
+    /// Kinetic coefficient μ_0 at p = p_m.
+    pub fn mu0(&self) -> f64 {
+        self.mu0
+    }
+    /// Static coefficient μ_s.
+    pub fn mu_s(&self) -> f64 {
+        self.mu_s
+    }
+    /// Load exponent n.
+    pub fn n(&self) -> f64 {
+        self.n
+    }
+    /// γ = μ_s/μ_0.
+    pub fn gamma(&self) -> f64 {
+        self.mu_s / self.mu0
+    }
+    /// Peak pressure p_m = 3F_z/(2wl) (Eq. 25), Pa.
+    pub fn peak_pressure(&self) -> f64 {
+        1.5 * self.load / (self.width * self.contact_length)
+    }
+    /// Slip stiffness C_s = w l² k_x/2 (Eq. 29) = dF_x/dS at S = 0 (Eq. 37), N.
+    pub fn slip_stiffness(&self) -> f64 {
+        0.5 * self.width * self.contact_length * self.contact_length * self.kx
+    }
+    /// Critical adhesional slip S*_aC = 3μ_s F_z/C_s (Eq. 31).
+    pub fn critical_adhesional_slip(&self) -> f64 {
+        3.0 * self.mu_s * self.load / self.slip_stiffness()
+    }
+    /// Critical slip S*_C = S*_aC/(1 + S*_aC) (Eq. 36): full sliding there when n = 0.
+    pub fn critical_slip(&self) -> f64 {
+        let s = self.critical_adhesional_slip();
+        s / (1.0 + s)
+    }
+    /// The force law of this tire (μ/μ_0 from the breakaway point).
+    pub fn force_law(&self) -> &PowerLawForce {
+        &self.force
+    }
+
+    /// The breakaway point and μ at one slip S in [0, 1] (not checked).
+    #[inline]
+    pub fn at(&self, slip: f64, ln_sac: f64) -> Result<(Breakaway, f64)> {
+        let b = breakaway(self.n, ln_ratio(slip, ln_sac))?;
+        Ok((b, self.mu0 * self.force.mu_ratio(&b)))
+    }
+
+    /// μ(S) and its parts at every slip (each in [0, 1]), in parallel.
+    ///
+    /// # Errors
+    /// [`Error::InvalidData`] naming `slip` for a value outside [0, 1] or NaN (before any work);
+    /// [`Error::NoConvergence`] if a breakaway root failed (not observed).
+    pub fn curve(&self, slip: &[f64]) -> Result<Curve> {
+        check_slips("slip", slip)?;
+        let mut out = Curve::zeros(slip.len());
+        self.curve_into(slip, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`BrushTire::curve`] into preallocated outputs of the length of `slip` (slips checked).
+    pub fn curve_into(&self, slip: &[f64], out: &mut Curve) -> Result<()> {
+        let len = slip.len();
+        for v in [&out.mu, &out.force, &out.adhesion_ratio, &out.sliding_ratio, &out.adhesional_slip] {
+            if v.len() != len {
+                return Err(Error::data("out", format!("{} values for {len} slips", v.len())));
+            }
+        }
+        let ln_sac = self.critical_adhesional_slip().ln();
+        let fz = self.load;
+        parallel::install(|| {
+            (
+                slip.par_chunks(TIRE_PAR_CHUNK),
+                out.mu.par_chunks_mut(TIRE_PAR_CHUNK),
+                out.force.par_chunks_mut(TIRE_PAR_CHUNK),
+                out.adhesion_ratio.par_chunks_mut(TIRE_PAR_CHUNK),
+                out.sliding_ratio.par_chunks_mut(TIRE_PAR_CHUNK),
+                out.adhesional_slip.par_chunks_mut(TIRE_PAR_CHUNK),
+            )
+                .into_par_iter()
+                .try_for_each(|(s, mu, f, aa, as_, sa)| {
+                    for i in 0..s.len() {
+                        let (b, m) = self.at(s[i], ln_sac)?;
+                        mu[i] = m;
+                        f[i] = m * fz;
+                        aa[i] = b.adhesion;
+                        as_[i] = b.sliding;
+                        sa[i] = adhesional_slip(s[i]);
+                    }
+                    Ok(())
+                })
+        })
+    }
+
+    /// The slip, from the sliding ratio α_s at the breakaway point: r_a = α_s^(1−n)/(4α_a)^n,
+    /// S_a = r_a S*_aC, S = S_a/(1 + S_a).
+    pub fn slip_at_sliding_ratio(&self, sliding: f64) -> f64 {
+        let n = self.n;
+        let adhesion = 1.0 - sliding;
+        let ln_ra = (1.0 - n) * sliding.ln() - n * (4.0 * adhesion).ln();
+        let sa = (ln_ra + self.critical_adhesional_slip().ln()).exp();
+        if sa.is_infinite() {
+            1.0
+        } else {
+            sa / (1.0 + sa)
+        }
+    }
+
+    /// The maximum of μ(S).
+    ///
+    /// Setting dμ/dα_a = 0 in the self-consistent model (module [`brush`]) gives, for any n,
+    /// `α_a* = (2 − γ(2 − n))/(2 − γ(3 − 2n))`, i.e. α_s* = γ(1 − n)/(γ(3 − 2n) − 2), a
+    /// maximum inside (0, 1) exactly when γ(2 − n) > 2; for n = 0 these are Eqs. 38–40
+    /// (α_s* = γ/(3γ − 2), μ_max/μ_0 = (4γ − 3)/(3 − 2/γ)², S_max by Eq. 39). Otherwise μ rises
+    /// monotonically to full sliding: for n = 0 to μ_0 at S*_C (kept up to S = 1), for n > 0 to
+    /// the locked-wheel value (3/2) 4^(1−n) B(2 − n, 2 − n) μ_0 at S = 1. (The closed form
+    /// beyond n = 0 is derived here, not printed in the paper; the tests check it against a
+    /// numerical maximisation.)
+    pub fn peak(&self) -> Peak {
+        let (n, g) = (self.n, self.gamma());
+        let critical_slip = if n == 0.0 { Some(self.critical_slip()) } else { None };
+        if g * (2.0 - n) > 2.0 {
+            let sliding = g * (1.0 - n) / (g * (3.0 - 2.0 * n) - 2.0);
+            let adhesion = (2.0 - g * (2.0 - n)) / (2.0 - g * (3.0 - 2.0 * n));
+            let b = Breakaway { adhesion, sliding, ln_adhesion: adhesion.ln(), ln_sliding: sliding.ln() };
+            let mu = self.mu0 * self.force.mu_ratio(&b);
+            Peak {
+                slip: self.slip_at_sliding_ratio(sliding),
+                mu,
+                adhesion_ratio: adhesion,
+                sliding_ratio: sliding,
+                interior: true,
+                critical_slip,
+            }
+        } else if n == 0.0 {
+            Peak {
+                slip: self.critical_slip(),
+                mu: self.mu0,
+                adhesion_ratio: 0.0,
+                sliding_ratio: 1.0,
+                interior: false,
+                critical_slip,
+            }
+        } else {
+            Peak {
+                slip: 1.0,
+                mu: self.mu0 * self.force.locked(),
+                adhesion_ratio: 0.0,
+                sliding_ratio: 1.0,
+                interior: false,
+                critical_slip,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+#[path = "tests/brush.rs"]
+mod tests;

@@ -1,0 +1,112 @@
+//! Unit tests of `crate::tire` (BrushTire) and `crate::tire::brush`.
+
+use super::brush::*;
+use super::*;
+
+fn tire(n: f64, mu0: f64, mu_s: f64) -> BrushTire {
+    BrushTire::new(4000.0, 0.15, 0.2, 3e7, mu0, mu_s, n).unwrap()
+}
+
+/// The breakaway residual r_a (4α)^n − (1 − α)^(1−n), relative.
+fn residual(n: f64, ln_ra: f64, b: &Breakaway) -> f64 {
+    let lhs = ln_ra + n * (4.0f64.ln() + b.ln_adhesion);
+    let rhs = (1.0 - n) * b.ln_sliding;
+    (lhs - rhs).abs() / ln_ra.abs().max(1.0)
+}
+
+#[test]
+fn newton_root_satisfies_the_breakaway_condition_over_300_decades() {
+    for &n in &[1e-3, 0.05, 0.2, 0.5, 0.8, 0.999] {
+        for k in -300..=300 {
+            let ln_ra = k as f64 * std::f64::consts::LN_10;
+            let b = breakaway_newton(n, ln_ra).unwrap();
+            assert!(b.adhesion >= 0.0 && b.adhesion <= 1.0);
+            assert!((b.adhesion + b.sliding - 1.0).abs() < 1e-15);
+            if b.adhesion > 1e-300 && b.sliding > 1e-300 {
+                assert!(residual(n, ln_ra, &b) < 1e-14, "n {n} ln_ra {ln_ra}: {b:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn hertz_closed_form_equals_the_root() {
+    for k in -60..=60 {
+        let ln_ra = k as f64 * 0.25;
+        let a = breakaway_hertz(ln_ra);
+        let b = breakaway_newton(N_HERTZ, ln_ra).unwrap();
+        assert!((a.adhesion - b.adhesion).abs() <= 4e-16 * (1.0 + a.ln_adhesion.abs()) * a.adhesion);
+        // Newton's u = ln α_s is good to a few ulps of u, i.e. α_s to ~ε|ln α_s| relative.
+        assert!((a.sliding - b.sliding).abs() <= 4e-16 * (1.0 + a.ln_sliding.abs()) * a.sliding);
+    }
+}
+
+#[test]
+fn amontons_is_the_limit_of_small_n() {
+    for k in -40..0 {
+        let ln_ra = k as f64 * 0.1;
+        let a = breakaway_amontons(ln_ra);
+        let b = breakaway_newton(1e-9, ln_ra).unwrap();
+        assert!((a.sliding - b.sliding).abs() < 1e-8, "{ln_ra}: {a:?} {b:?}");
+    }
+}
+
+#[test]
+fn n_zero_is_eq35_and_peaks_at_eqs_38_to_40() {
+    let t = tire(0.0, 1.0, 1.8);
+    let g = t.gamma();
+    let sac = t.critical_adhesional_slip();
+    for i in 0..=200 {
+        let s_alpha = i as f64 / 200.0;
+        let sa = s_alpha * sac;
+        let slip = sa / (1.0 + sa);
+        let c = t.curve(&[slip]).unwrap();
+        let f1 = 3.0
+            * g
+            * (s_alpha - (2.0 - 1.0 / g) * s_alpha.powi(2) + (1.0 - 2.0 / (3.0 * g)) * s_alpha.powi(3));
+        assert!((c.mu[0] - f1).abs() < 1e-13, "{s_alpha}: {} vs {f1}", c.mu[0]);
+    }
+    let p = t.peak();
+    let smax = g / (3.0 * g - 2.0);
+    assert!((p.sliding_ratio - smax).abs() < 1e-15);
+    assert!((p.mu - (4.0 * g - 3.0) / (3.0 - 2.0 / g).powi(2)).abs() < 1e-14);
+    assert!((p.slip - sac * smax / (1.0 + sac * smax)).abs() < 1e-15);
+    assert!(p.interior && p.critical_slip == Some(t.critical_slip()));
+}
+
+#[test]
+fn locked_wheel_ratio_is_1_1088_for_hertz() {
+    let r = tire(N_HERTZ, 1.0, 1.0).force_law().locked() / tire(0.0, 1.0, 1.0).force_law().locked();
+    assert!((r - 1.1088).abs() < 5e-5, "{r}");
+}
+
+#[test]
+fn curve_refuses_slips_outside_unit_interval() {
+    let t = tire(0.2, 1.0, 1.2);
+    for bad in [-1e-300, 1.0 + 1e-15, f64::NAN] {
+        assert!(matches!(t.curve(&[0.1, bad]), Err(Error::InvalidData { name: "slip", .. })));
+    }
+}
+
+#[test]
+fn constructor_refuses_out_of_domain_parameters() {
+    assert!(BrushTire::new(4000.0, 0.15, 0.2, 3e7, 1.0, 1.0, 1.0).is_err());
+    assert!(BrushTire::new(4000.0, 0.15, 0.2, 3e7, 1.0, 1.0, -0.1).is_err());
+    assert!(BrushTire::new(0.0, 0.15, 0.2, 3e7, 1.0, 1.0, 0.1).is_err());
+    assert!(BrushTire::new(4000.0, 0.15, 0.2, f64::INFINITY, 1.0, 1.0, 0.1).is_err());
+    assert!(BrushTire::new(1e-300, 0.15, 0.2, 1e300, 1.0, 1.0, 0.1).is_err()); // S*_aC underflows
+}
+
+#[test]
+fn peak_is_the_maximum_of_a_dense_curve() {
+    for &(n, g) in &[(0.2, 1.5), (0.5, 2.0), (N_HERTZ, 1.3), (0.1, 1.2)] {
+        let t = tire(n, 1.0, g);
+        let p = t.peak();
+        let slips: Vec<f64> = (0..=20000).map(|i| i as f64 / 20000.0).collect();
+        let c = t.curve(&slips).unwrap();
+        let best = c.mu.iter().copied().fold(f64::MIN, f64::max);
+        assert!(p.mu >= best - 1e-14 && p.mu - best < 1e-6, "n {n} γ {g}: {} vs {best}", p.mu);
+        let (_, m) = t.at(p.slip, t.critical_adhesional_slip().ln()).unwrap();
+        assert!((m - p.mu).abs() < 1e-13);
+    }
+}
