@@ -76,3 +76,86 @@ def periodogram_numpy(
             spec[-1] /= 2
         rows.append(spec)
     return np.fft.rfftfreq(n, dx), np.mean(rows, axis=0)
+
+
+# ------------------------------------------------------------------------------------------
+# Brush tire model (MODEL.md §6): references written for clarity
+# ------------------------------------------------------------------------------------------
+
+
+def brush_breakaway_brentq(n: float, ln_ra: float) -> tuple[float, float]:
+    """(α_a, α_s) of the breakaway condition r_a (4α_a)^n = (1 − α_a)^(1−n) by brentq.
+
+    Solved in t = ln(α_a/α_s) (α_a = expit(t), α_s = expit(−t)) so that both shares keep
+    their relative accuracy at either end; g(t) = ln r_a + n ln(4α_a) − (1 − n) ln α_s rises
+    from −∞ to +∞. n = 0: α_s = min(r_a, 1) (Eq. 30).
+    """
+    from scipy.optimize import brentq
+    from scipy.special import expit
+
+    if ln_ra == -np.inf:
+        return 1.0, 0.0
+    if ln_ra == np.inf:
+        return 0.0, 1.0
+    if n == 0.0:
+        s = min(float(np.exp(ln_ra)), 1.0)
+        return 1.0 - s, s
+
+    def g(t: float) -> float:
+        ln_a = -np.logaddexp(0.0, -t)
+        ln_s = -np.logaddexp(0.0, t)
+        return float(ln_ra + n * (np.log(4.0) + ln_a) - (1.0 - n) * ln_s)
+
+    span = (abs(ln_ra) + 50.0) / min(n, 1.0 - n)
+    t = brentq(g, -span, span, xtol=1e-14, rtol=4 * np.finfo(float).eps, maxiter=1000)
+    return float(expit(t)), float(expit(-t))
+
+
+def brush_mu_ratio(n: float, gamma: float, ra: float, alpha_a: float, alpha_s: float) -> float:
+    """μ/μ_0 = 3γ r_a α_a² + (3/2) 4^(1−n) B(2 − n, 2 − n) I_{α_s}(2 − n, 2 − n) (Eq. 27)."""
+    from scipy.special import beta, betainc
+
+    a = 2.0 - n
+    stick = 0.0 if not np.isfinite(ra) else 3.0 * gamma * ra * alpha_a**2
+    return float(stick + 1.5 * 4.0 ** (1.0 - n) * beta(a, a) * betainc(a, a, alpha_s))
+
+
+def brush_curve_numpy(
+    slip: NDArray[np.float64], sac: float, n: float, gamma: float, mu0: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Vectorised (μ, α_a) of the brush model for 0 < n < 1: the benchmark reference.
+
+    Newton's method on all points at once, in u = ln of the smaller share (Φ(u) =
+    c₁u − c₂ ln(1 − eᵘ) − K, convex and increasing, started at the asymptote K/c₁ where Φ ≥ 0,
+    so the iterates descend onto the root), until every step is below 1e-15; the force by
+    ``scipy.special.betainc``.
+    """
+    from scipy.special import beta, betainc
+
+    with np.errstate(divide="ignore"):
+        ra = slip / (1.0 - slip) / sac
+        ln_ra = np.log(ra)
+    side = ln_ra <= -np.log(2.0)  # unknown ln α_s, else ln α_a
+    c = n * np.log(4.0) + ln_ra
+    c1 = np.where(side, 1.0 - n, n)
+    c2 = np.where(side, n, 1.0 - n)
+    k = np.where(side, c, -c)
+    finite = np.isfinite(k)  # S = 0 and S = 1 are set below
+    k = np.where(finite, k, 0.0)
+    u = np.minimum(k / c1, -np.log(2.0))
+    for _ in range(100):
+        e = np.exp(u)
+        step = (c1 * u - c2 * np.log1p(-e) - k) / (c1 + c2 * e / (1.0 - e))
+        u = u - step
+        if np.max(np.abs(step[finite]), initial=0.0) < 1e-15:
+            break
+    small = np.exp(u)
+    alpha_a = np.where(side, 1.0 - small, small)
+    alpha_a = np.where(slip >= 1.0, 0.0, np.where(slip <= 0.0, 1.0, alpha_a))
+    alpha_s = 1.0 - alpha_a
+    alpha_s = np.where(side & finite, small, alpha_s)
+    a = 2.0 - n
+    with np.errstate(invalid="ignore"):
+        stick = np.where(np.isfinite(ra), 3.0 * gamma * ra * alpha_a**2, 0.0)
+    mu = mu0 * (stick + 1.5 * 4.0 ** (1.0 - n) * beta(a, a) * betainc(a, a, alpha_s))
+    return mu, alpha_a

@@ -998,6 +998,148 @@ for _meth in ("storage", "loss", "modulus", "tan_delta", "loss_compliance", "eva
     )
 case("MasterCurve", "direct-construction", lambda: rt.MasterCurve(), TypeError, "from_table")
 
+# BrushTire, GeneralBrushTire, f1, f2_published, slip kinematics (tire) ----------------------
+_BT = (4000.0, 0.15, 0.2, 3e7)
+_BTK = {"mu0": 1.0, "mu_s": 1.2, "n": 0.2}
+for _i, _arg in enumerate(("load", "contact_length", "width", "kx")):
+    for _id, _v in [("zero", 0.0), ("negative", -1.0), ("nan", NAN), ("inf", INF), ("str", "1")]:
+        _args = list(_BT)
+        _args[_i] = _v
+        case("BrushTire", f"{_arg}-{_id}", functools.partial(rt.BrushTire, *_args, **_BTK), P, _arg)
+        case(
+            "GeneralBrushTire",
+            f"{_arg}-{_id}",
+            functools.partial(rt.GeneralBrushTire, *_args, mu=lambda p: 1.0 + 0 * p, mu_s=1.0),
+            P,
+            _arg,
+        )
+for _arg, _v, _id in [
+    ("mu0", 0.0, "zero"),
+    ("mu0", NAN, "nan"),
+    ("mu_s", -1.0, "negative"),
+    ("mu_s", INF, "inf"),
+    ("n", -0.1, "negative"),
+    ("n", 1.0, "one"),
+    ("n", 1.5, "above-one"),
+    ("n", NAN, "nan"),
+    ("n", "0.2", "str"),
+]:
+    case(
+        "BrushTire",
+        f"{_arg}-{_id}",
+        functools.partial(rt.BrushTire, *_BT, **(_BTK | {_arg: _v})),
+        P,
+        rf"\b{_arg}\b",
+    )
+case("BrushTire", "mu0-missing", lambda: rt.BrushTire(*_BT, mu_s=1.0), TypeError, "mu0")
+case(
+    "BrushTire",
+    "derived-underflow",
+    lambda: rt.BrushTire(1e-300, 0.15, 0.2, 1e300, mu0=1.0, mu_s=1.0),
+    P,
+    "S\\*_aC",
+)
+_TIRE = rt.BrushTire(*_BT, **_BTK)
+_GT = rt.GeneralBrushTire(*_BT, mu=lambda p: (p / 2e5) ** -0.2, mu_s=1.2)
+for _id, _s, _kind in [
+    ("negative", [0.1, -0.1], D),
+    ("above-one", 1.0 + 1e-12, D),
+    ("nan", [NAN], D),
+    ("inf", [INF], D),
+    ("empty", EMPTY, D),
+    ("str", "0.1", D),
+    ("complex", np.array([0.1 + 1j]), D),
+    ("object", np.array([0.1, None], dtype=object), D),
+]:
+    case("BrushTire", f"curve-slip-{_id}", functools.partial(_TIRE.curve, _s), _kind, "slip")
+    case("GeneralBrushTire", f"curve-slip-{_id}", functools.partial(_GT.curve, _s), _kind, "slip")
+    case("adhesional_slip", f"slip-{_id}", functools.partial(rt.adhesional_slip, _s), _kind, "slip")
+    case(
+        "slip_shares",
+        f"slip-{_id}",
+        functools.partial(rt.slip_shares, _s, 20.0, 0.05),
+        _kind,
+        "slip",
+    )
+for _fn, _call in [
+    ("f1", lambda a: rt.f1(a, 1.2)),
+    ("f2_published", lambda a: rt.f2_published(a, 1.2, 0.3)),
+]:
+    for _id, _a in [("negative", [-0.1]), ("above-one", [1.5]), ("nan", [NAN]), ("empty", EMPTY)]:
+        case(_fn, f"alpha_s-{_id}", functools.partial(_call, _a), D, "alpha_s")
+    for _id, _g in [("zero", 0.0), ("negative", -1.0), ("nan", NAN), ("inf", INF)]:
+        _gcall = (
+            (lambda g: rt.f1([0.5], g))
+            if _fn == "f1"
+            else (lambda g: rt.f2_published([0.5], g, 0.3))
+        )
+        case(_fn, f"gamma-{_id}", functools.partial(_gcall, _g), P, "gamma")
+for _id, _n in [("negative", -0.5), ("one", 1.0), ("nan", NAN)]:
+    case(
+        "f2_published", f"n-{_id}", functools.partial(rt.f2_published, [0.5], 1.0, _n), P, r"\bn\b"
+    )
+_PM = _TIRE.p_m
+_PT = np.geomspace(1e-3, 1.0, 20) * _PM
+for _id, _mu, _kw, _kind, _name in [
+    ("mu-returns-nan", lambda p: np.full_like(p, NAN), {}, D, r"\bmu\b"),
+    ("mu-returns-negative", lambda p: -p, {}, D, r"\bmu\b"),
+    ("mu-returns-zero", lambda p: 0 * p, {}, D, r"\bmu\b"),
+    ("mu-returns-wrong-shape", lambda p: np.ones(3), {}, D, r"\bmu\b"),
+    ("mu-returns-str", lambda p: "x", {}, D, r"\bmu\b"),
+    ("mu-not-a-law", 3.0, {}, P, r"\bmu\b"),
+    ("mu-table-short", (_PT[:5], np.ones(5)), {}, D, "p_m"),
+    ("mu-table-decreasing", (_PT[::-1], np.ones(20)), {}, D, "increasing"),
+    ("mu-table-negative-pressure", (-_PT, np.ones(20)), {}, D, "pressure"),
+    ("mu-table-lengths", (_PT, np.ones(19)), {}, D, r"\bmu\b"),
+    ("mu-table-nan", (_PT, np.r_[np.ones(19), NAN]), {}, D, r"\bmu\b"),
+    ("mu-table-one-point", (_PT[-1:], np.ones(1)), {}, D, "pressure"),
+    ("mu-table-with-speed", (_PT, np.ones(20)), {"vehicle_speed": 20.0}, P, "vehicle_speed"),
+    ("mu-table-with-grid", (_PT, np.ones(20)), {"pressure_grid": _PT}, P, "pressure_grid"),
+    ("vehicle_speed-zero", lambda p, v: 1 + 0 * p, {"vehicle_speed": 0.0}, P, "vehicle_speed"),
+    ("vehicle_speed-nan", lambda p, v: 1 + 0 * p, {"vehicle_speed": NAN}, P, "vehicle_speed"),
+    ("pressure_grid-short", lambda p: 1 + 0 * p, {"pressure_grid": _PT[:5]}, D, "pressure_grid"),
+    (
+        "pressure_grid-nan",
+        lambda p: 1 + 0 * p,
+        {"pressure_grid": np.r_[NAN, _PT]},
+        D,
+        "pressure_grid",
+    ),
+    ("mu_s-zero", lambda p: 1 + 0 * p, {"mu_s": 0.0}, P, "mu_s"),
+]:
+    case(
+        "GeneralBrushTire",
+        _id,
+        functools.partial(rt.GeneralBrushTire, *_BT, mu=_mu, **({"mu_s": 1.0} | _kw)),
+        _kind,
+        _name,
+    )
+_GV = rt.GeneralBrushTire(
+    *_BT, mu=lambda p, v: np.where(v > 5.0, NAN, 1.0 + 0 * p), mu_s=1.0, vehicle_speed=20.0
+)
+case("GeneralBrushTire", "mu-of-v-returns-nan", lambda: _GV.curve([0.1, 0.5]), D, r"\bmu\b")
+case("GeneralBrushTire", "peak-points-few", lambda: _GT.peak(points=3), P, "points")
+case("GeneralBrushTire", "peak-xtol-zero", lambda: _GT.peak(xtol=0.0), P, "xtol")
+case("GeneralBrushTire", "peak-xtol-large", lambda: _GT.peak(xtol=0.5), P, "xtol")
+for _id, _vx, _vc, _name in [
+    ("vehicle_speed-zero", 0.0, 0.0, "vehicle_speed"),
+    ("vehicle_speed-nan", NAN, 1.0, "vehicle_speed"),
+    ("tread_base_speed-negative", 20.0, -1.0, "tread_base_speed"),
+    ("tread_base_speed-above", 20.0, 25.0, "tread_base_speed"),
+    ("tread_base_speed-inf", 20.0, INF, "tread_base_speed"),
+    ("shapes", np.ones(3), np.ones(2), "broadcast"),
+    ("empty", EMPTY, 1.0, "vehicle_speed"),
+]:
+    case("slip_from_speeds", _id, functools.partial(rt.slip_from_speeds, _vx, _vc), D, _name)
+for _id, _v, _r, _name in [
+    ("vehicle_speed-negative", -1.0, 0.05, "vehicle_speed"),
+    ("deformation_ratio-negative", 20.0, -0.05, "deformation_ratio"),
+    ("deformation_ratio-nan", 20.0, NAN, "deformation_ratio"),
+    ("shapes", np.ones(3), np.ones(2), "broadcast"),
+]:
+    case("slip_shares", _id, functools.partial(rt.slip_shares, 0.1, _v, _r), D, _name)
+
+
 # set_num_threads, example_path ---------------------------------------------------------------
 case("set_num_threads", "above-4096", lambda: rt.set_num_threads(4097), P, "num_threads")
 case("set_num_threads", "million", lambda: rt.set_num_threads(10**6), P, "num_threads")
@@ -1052,6 +1194,9 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "PowerSpectrum",
         "Summits",
         "MasterCurveValues",
+        "BrushCurve",
+        "BrushPeak",
+        "SlipShares",
         "EXAMPLES",
         "get_num_threads",
     }
@@ -1417,6 +1562,8 @@ _X = np.linspace(0.0, 3.0, 20)
 _Y = np.minimum(_X, 2.0) * 1.5
 
 #: name → (call taking the array under test, the valid array it replaces)
+_LNP = np.log(np.geomspace(1.0, 2e5, 20))
+_SL = np.linspace(0.0, 1.0, 20)
 CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     "hdc_all": (lambda a: _core.hdc_all(a, 3), Z2),
     "hdc_at": (lambda a: _core.hdc_at(a, _LAGS), Z2),
@@ -1437,6 +1584,31 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     "fit_broken_line.y": (lambda a: _core.fit_broken_line(_X, a, np.ones(20), True), _Y),
     "fit_broken_line.w": (lambda a: _core.fit_broken_line(_X, _Y, a, True), np.ones(20)),
     "spectrum_hdc": (lambda a: _core.spectrum_hdc(2.3, 1e-3, 4e-3, a, "eq9"), _CZ_LAG),
+    "tire_f1": (lambda a: _core.tire_f1(a, 1.2), np.linspace(0.0, 1.0, 20)),
+    "tire_f2_published": (
+        lambda a: _core.tire_f2_published(a, 1.2, 0.3),
+        np.linspace(0.0, 1.0, 20),
+    ),
+    "slip_from_speeds": (
+        lambda a: _core.slip_from_speeds(a, np.array([1.0])),
+        np.linspace(1.0, 20.0, 20),
+    ),
+    "slip_shares": (
+        lambda a: _core.slip_shares(a, np.array([20.0]), np.array([0.05])),
+        np.linspace(0.0, 1.0, 20),
+    ),
+    "brush_curve_tabulated.slip": (
+        lambda a: _core.brush_curve_tabulated(
+            4000.0, 0.15, 0.2, 3e7, _LNP, -0.2 * (_LNP - _LNP[-1]), -0.2 * (_LNP - _LNP[-1]), 1, a
+        ),
+        np.linspace(0.0, 1.0, 20),
+    ),
+    "brush_curve_tabulated.ln_pressure": (
+        lambda a: _core.brush_curve_tabulated(
+            4000.0, 0.15, 0.2, 3e7, a, _LNP * 0, _LNP * 0, 1, _SL
+        ),
+        np.log(np.geomspace(1.0, 2e5, 20)),
+    ),
 }
 
 #: How an array can be wrong for a compiled function.
@@ -1508,6 +1680,23 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "hdc_all-max_lag-zero": lambda: _core.hdc_all(Z2, 0),
     "hdc_all-max_lag-huge": lambda: _core.hdc_all(Z2, 2**63),
     "hdc_at-lag-negative": lambda: _core.hdc_at(Z2, np.array([-1], np.int64)),
+    "BrushTireKernel-n-nan": lambda: _core.BrushTireKernel(4000.0, 0.15, 0.2, 3e7, 1.0, 1.0, NAN),
+    "BrushTireKernel-kx-inf": lambda: _core.BrushTireKernel(4000.0, 0.15, 0.2, INF, 1.0, 1.0, 0.2),
+    "BrushTireKernel-load-negative": lambda: _core.BrushTireKernel(
+        -1.0, 0.15, 0.2, 3e7, 1.0, 1.0, 0.2
+    ),
+    "brush_curve_tabulated-rows-wrong": lambda: _core.brush_curve_tabulated(
+        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP * 0, _LNP * 0, 3, _SL
+    ),
+    "brush_curve_tabulated-rows-huge": lambda: _core.brush_curve_tabulated(
+        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP * 0, _LNP * 0, 2**63, _SL
+    ),
+    "brush_curve_tabulated-lengths": lambda: _core.brush_curve_tabulated(
+        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP[:5] * 0, _LNP * 0, 1, _SL
+    ),
+    "brush_curve_tabulated-ln-mu-nan": lambda: _core.brush_curve_tabulated(
+        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP * NAN, _LNP * 0, 1, _SL
+    ),
     "hdc_at-lag-huge": lambda: _core.hdc_at(Z2, np.array([2**62], np.int64)),
     "hdc_at-lags-unsorted": lambda: _core.hdc_at(Z2, np.array([3, 1], np.int64)),
     "psd_periodogram-dx-nan": lambda: _core.psd_periodogram(Z2, NAN, "boxcar", "mean", 8, 0.1),

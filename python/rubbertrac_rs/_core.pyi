@@ -144,3 +144,64 @@ class MasterCurveKernel:
         flags: bool,
     ) -> tuple[list[NDArray[np.float64]], NDArray[np.bool_] | None]: ...
     def omega_range(self) -> tuple[float, float] | None: ...
+
+# tire: the brush model (rubbertrac_core::tire; MODEL.md §5–6, Sect. 4)
+class BrushTireKernel:
+    def __new__(
+        cls,
+        load: float,
+        contact_length: float,
+        width: float,
+        kx: float,
+        mu0: float,
+        mu_s: float,
+        n: float,
+    ) -> BrushTireKernel: ...
+    # (p_m in Pa, C_s in N, S*_aC, S*_C)
+    def derived(self) -> tuple[float, float, float, float]: ...
+    # (mu, force, adhesion_ratio, sliding_ratio, adhesional_slip)
+    def curve(
+        self, slip: NDArray[np.float64]
+    ) -> tuple[
+        NDArray[np.float64],
+        NDArray[np.float64],
+        NDArray[np.float64],
+        NDArray[np.float64],
+        NDArray[np.float64],
+    ]: ...
+    # (slip, mu, adhesion_ratio, sliding_ratio, interior, critical_slip or None)
+    def peak(self) -> tuple[float, float, float, float, bool, float | None]: ...
+
+def tire_f1(alpha_s: NDArray[np.float64], gamma: float) -> NDArray[np.float64]: ...
+def tire_f2_published(
+    alpha_s: NDArray[np.float64], gamma: float, n: float
+) -> NDArray[np.float64]: ...
+
+# ln p nodes, ln mu_kinetic and ln mu_static of `rows` rows (1 or one per slip), row-major
+def brush_curve_tabulated(
+    load: float,
+    contact_length: float,
+    width: float,
+    kx: float,
+    ln_pressure: NDArray[np.float64],
+    ln_mu_kinetic: NDArray[np.float64],
+    ln_mu_static: NDArray[np.float64],
+    rows: int,
+    slip: NDArray[np.float64],
+) -> tuple[
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+]: ...
+def slip_from_speeds(
+    vehicle_speed: NDArray[np.float64], tread_base_speed: NDArray[np.float64]
+) -> NDArray[np.float64]: ...
+
+# (slip velocity, deformation velocity, sliding velocity, deformation_only)
+def slip_shares(
+    slip: NDArray[np.float64],
+    vehicle_speed: NDArray[np.float64],
+    deformation_ratio: NDArray[np.float64],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]: ...

@@ -221,13 +221,27 @@ pub const TIRE_PAR_CHUNK: usize = 4096;
 /// it needs ≤ 6 steps (n in (0, 1), r_a over 10^±300), so 100 is never reached in practice.
 pub const BRUSH_ROOT_MAX_ITER: usize = 100;
 
-/// Newton's iteration for the breakaway point stops when a step changes u = ln α by at most
-/// this × max(1, |u|): a few ulps, i.e. α to rounding.
-pub const BRUSH_ROOT_UTOL: f64 = 4.0 * f64::EPSILON;
+/// Newton's iteration for the breakaway point stops after a step |Δu| ≤ this (u = ln α): the
+/// error after a step is at most Δu² (Φ''/(2Φ') ≤ 1 on u ≤ −ln 2), i.e. ≤ 1e-16, rounding.
+pub const BRUSH_ROOT_UTOL: f64 = 1e-8;
 
-/// Terms of the Chebyshev expansion of x^(−a) B(x; a, a) on [0, 1/2]
-/// ([`crate::tire::beta`]): the series converges like (3 + √8)^(−k), 26 terms reach 1e-19.
-pub const BETA_CHEBYSHEV_TERMS: usize = 26;
+/// The start of Newton's iteration for the breakaway point is tabulated (cubic Hermite in
+/// ln r_a, [`crate::tire::brush::BreakawaySolver`]) wherever the asymptote u₀ = K/c₁ would be
+/// off by more than this in u; elsewhere the asymptote is the start.
+pub const BRUSH_TABLE_ASYMPTOTE_TOL: f64 = 1e-8;
+
+/// Node spacing of the breakaway start table, in ln r_a, times c₁ (n on the α_a side, 1 − n on
+/// the α_s side: u's k-th derivative scales like c₁^(−k)): the cubic Hermite error
+/// h⁴ max|u⁗|/384 is then ≈ 3e-9, so one Newton step reaches rounding.
+pub const BRUSH_TABLE_STEP: f64 = 1.0 / 32.0;
+
+/// Terms of each Chebyshev expansion of x^(−a) B(x; a, a) ([`crate::tire::beta`]): on the
+/// worst piece [3/8, 1/2] the series converges like 17.9^(−k), 16 terms reach 1e-20.
+pub const BETA_CHEBYSHEV_TERMS: usize = 16;
+
+/// Pieces of [0, 1/2] with their own Chebyshev expansion of x^(−a) B(x; a, a): 4 pieces need 16
+/// terms where one piece needs 26 (and Clenshaw's rounding grows with the terms).
+pub const BETA_CHEBYSHEV_PIECES: usize = 4;
 
 /// Cap on the terms of the power series of B(x; a, a) that builds the expansion (x ≤ 1/2:
 /// terms fall like 2^(−k); ~60 reach rounding).

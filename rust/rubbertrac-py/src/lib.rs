@@ -10,6 +10,7 @@ mod arrays;
 mod errors;
 mod material;
 mod surface;
+mod tire;
 
 /// Sets the number of worker threads of every kernel; 0 restores the default.
 #[pyfunction]
@@ -30,5 +31,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     surface::register(m)?;
     material::register(m)?;
+    tire::register(m)?;
     Ok(())
 }

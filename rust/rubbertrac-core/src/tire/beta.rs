@@ -8,8 +8,9 @@
 //! h(x) = x^(−a) B(x; a, a) = Σ_k (1 − a)_k / (k! (a + k)) x^k      (0 ≤ x ≤ 1/2),
 //! ```
 //!
-//! (the hypergeometric series of the incomplete beta function, DLMF 8.17.8), so that every
-//! evaluation is one power x^a and a Clenshaw sum of [`BETA_CHEBYSHEV_TERMS`] terms; above
+//! (the hypergeometric series of the incomplete beta function, DLMF 8.17.8), on
+//! [`BETA_CHEBYSHEV_PIECES`] equal pieces of [0, 1/2], so that every evaluation is one power
+//! x^a and a Clenshaw sum of [`BETA_CHEBYSHEV_TERMS`] terms; above
 //! x = 1/2 the symmetry B(x; a, a) = B(a, a) − B(1 − x; a, a) is used, and
 //! B(a, a) = 2^(1−a) h(1/2) (the same symmetry at x = 1/2), so that no Gamma function is needed.
 //!
@@ -19,18 +20,19 @@
 //! once (checked against SciPy's `betainc` in `tests/test_tire.py`, and against the closed
 //! forms a = 2 and a = 3/2 in the unit tests).
 //!
-//! Accuracy: h is analytic in the disc |x| < 1, so its Chebyshev series on [0, 1/2] converges
-//! like (3 + √8)^(−k) (singularity at x = 1, three half-widths from the centre); 26 terms reach
-//! 1e-19, below rounding, and the evaluation rounds to a few ulps (≤ 4e-15 relative, tested). The series that builds the expansion converges like 2^(−k)
+//! Accuracy: h is analytic in the disc |x| < 1, so its Chebyshev series on a piece converges
+//! like ρ^(−k), ρ = d + √(d² − 1), d the distance of x = 1 from the piece's centre in
+//! half-widths: d = 9, ρ = 17.9 on the last piece [3/8, 1/2], where 16 terms reach 1e-20 —
+//! below rounding; the evaluation rounds to a few ulps (≤ 4e-15 relative, tested). The series that builds the expansion converges like 2^(−k)
 //! at x = 1/2 and has terms of one sign after the first (no cancellation).
 
-use crate::tolerances::{BETA_CHEBYSHEV_TERMS, BETA_SERIES_TERMS};
+use crate::tolerances::{BETA_CHEBYSHEV_PIECES, BETA_CHEBYSHEV_TERMS, BETA_SERIES_TERMS};
 
 /// B(x; a, a) for a fixed a in [1, 2], by a Chebyshev expansion of x^(−a) B(x; a, a) on [0, 1/2].
 #[derive(Debug, Clone, PartialEq)]
 pub struct SymmetricBeta {
     a: f64,
-    cheb: [f64; BETA_CHEBYSHEV_TERMS],
+    cheb: [[f64; BETA_CHEBYSHEV_TERMS]; BETA_CHEBYSHEV_PIECES],
     complete: f64,
 }
 
@@ -55,29 +57,33 @@ impl SymmetricBeta {
     pub fn new(a: f64) -> Self {
         let m = BETA_CHEBYSHEV_TERMS;
         let mf = m as f64;
-        // Values at the Chebyshev points of the first kind on [0, 1/2], then the discrete cosine
-        // transform that gives the coefficients of Σ' c_j T_j(t), t = 4x − 1.
-        let values: Vec<f64> = (0..m)
-            .map(|j| {
-                let t = (std::f64::consts::PI * (j as f64 + 0.5) / mf).cos();
-                h_series(a, 0.25 * (t + 1.0))
-            })
-            .collect();
-        let mut cheb = [0.0; BETA_CHEBYSHEV_TERMS];
-        for (i, c) in cheb.iter_mut().enumerate() {
-            // cos(π i (j + 1/2)/m) with the angle reduced exactly, as i(2j + 1) mod 4m in units
-            // of π/(2m): the unreduced angle (up to ~80 rad) would cost ~1e-14 in the cosine.
-            let s: f64 = values
-                .iter()
-                .enumerate()
-                .map(|(j, v)| {
-                    let k = (i * (2 * j + 1)) % (4 * m);
-                    v * (std::f64::consts::PI * k as f64 / (2.0 * mf)).cos()
+        let pieces = BETA_CHEBYSHEV_PIECES as f64;
+        let mut cheb = [[0.0; BETA_CHEBYSHEV_TERMS]; BETA_CHEBYSHEV_PIECES];
+        for (p, coef) in cheb.iter_mut().enumerate() {
+            // Values at the Chebyshev points of the first kind on piece p of [0, 1/2], then the
+            // discrete cosine transform that gives the coefficients of Σ' c_j T_j(t).
+            let (lo, half) = (0.5 * p as f64 / pieces, 0.25 / pieces);
+            let values: Vec<f64> = (0..m)
+                .map(|j| {
+                    let t = (std::f64::consts::PI * (j as f64 + 0.5) / mf).cos();
+                    h_series(a, lo + half * (t + 1.0))
                 })
-                .sum();
-            *c = 2.0 * s / mf;
+                .collect();
+            for (i, c) in coef.iter_mut().enumerate() {
+                // cos(π i (j + 1/2)/m) with the angle reduced exactly, as i(2j + 1) mod 4m in
+                // units of π/(2m): an unreduced angle of tens of radians costs ~1e-15.
+                let s: f64 = values
+                    .iter()
+                    .enumerate()
+                    .map(|(j, v)| {
+                        let k = (i * (2 * j + 1)) % (4 * m);
+                        v * (std::f64::consts::PI * k as f64 / (2.0 * mf)).cos()
+                    })
+                    .sum();
+                *c = 2.0 * s / mf;
+            }
+            coef[0] *= 0.5;
         }
-        cheb[0] *= 0.5;
         let complete = 2.0 * (-a * std::f64::consts::LN_2).exp() * h_series(a, 0.5);
         SymmetricBeta { a, cheb, complete }
     }
@@ -95,15 +101,18 @@ impl SymmetricBeta {
     /// h(x) = x^(−a) B(x; a, a) for 0 ≤ x ≤ 1/2 (Clenshaw's recurrence).
     #[inline]
     pub fn h(&self, x: f64) -> f64 {
-        let t = 4.0 * x - 1.0;
+        let scaled = x * (2 * BETA_CHEBYSHEV_PIECES) as f64;
+        let p = (scaled as usize).min(BETA_CHEBYSHEV_PIECES - 1);
+        let t = 2.0 * (scaled - p as f64) - 1.0;
+        let cheb = &self.cheb[p];
         let t2 = 2.0 * t;
         let (mut b1, mut b2) = (0.0, 0.0);
-        for &c in self.cheb[1..].iter().rev() {
-            let b0 = t2.mul_add(b1, c - b2);
+        for &c in cheb[1..].iter().rev() {
+            let b0 = t2 * b1 + (c - b2);
             b2 = b1;
             b1 = b0;
         }
-        t.mul_add(b1, self.cheb[0] - b2)
+        t * b1 + (cheb[0] - b2)
     }
 
     /// B(x; a, a) = ∫₀ˣ (t(1 − t))^(a−1) dt from x and 1 − x, each given with its logarithm

@@ -34,7 +34,7 @@
 
 use crate::error::{Error, Result};
 use crate::tire::beta::SymmetricBeta;
-use crate::tolerances::{BRUSH_ROOT_MAX_ITER, BRUSH_ROOT_UTOL};
+use crate::tolerances::{BRUSH_ROOT_MAX_ITER, BRUSH_ROOT_UTOL, BRUSH_TABLE_ASYMPTOTE_TOL, BRUSH_TABLE_STEP};
 
 /// The exponent n = 1/3 (Hertzian asperities) for which Eq. 34 is used; compared exactly.
 pub const N_HERTZ: f64 = 1.0 / 3.0;
@@ -67,10 +67,10 @@ impl Breakaway {
     }
 
     /// Free rolling: the whole contact sticks.
-    const STICK: Breakaway =
+    pub const STICK: Breakaway =
         Breakaway { adhesion: 1.0, sliding: 0.0, ln_adhesion: 0.0, ln_sliding: f64::NEG_INFINITY };
     /// The whole contact slides.
-    const SLIDE: Breakaway =
+    pub const SLIDE: Breakaway =
         Breakaway { adhesion: 0.0, sliding: 1.0, ln_adhesion: f64::NEG_INFINITY, ln_sliding: 0.0 };
 }
 
@@ -135,37 +135,167 @@ pub fn breakaway_hertz(ln_ra: f64) -> Breakaway {
     Breakaway { adhesion: a, sliding: s, ln_adhesion: a.ln(), ln_sliding: s.ln() }
 }
 
-/// Any 0 < n < 1: Newton's method on Φ(u) = c₁ u − c₂ ln(1 − eᵘ) − K for the smaller share
-/// (module docs).
-pub fn breakaway_newton(n: f64, ln_ra: f64) -> Result<Breakaway> {
+/// The coefficients (c₁, c₂, K) of Φ(u) = c₁ u − c₂ ln(1 − eᵘ) − K for exponent n at ln r_a,
+/// and whether the unknown u is ln α_s (else ln α_a).
+#[inline]
+fn coefficients(n: f64, ln_ra: f64) -> (f64, f64, f64, bool) {
     let c = n * 4f64.ln() + ln_ra;
     // r_a ≤ 1/2 ⇔ α_s ≤ 1/2: solve for u = ln α_s, else for u = ln α_a.
-    let small_is_sliding = ln_ra <= -std::f64::consts::LN_2;
-    let (c1, c2, k) = if small_is_sliding { (1.0 - n, n, c) } else { (n, 1.0 - n, -c) };
+    if ln_ra <= -std::f64::consts::LN_2 {
+        (1.0 - n, n, c, true)
+    } else {
+        (n, 1.0 - n, -c, false)
+    }
+}
+
+/// Newton's iteration on Φ from `start` (clamped into the bracket), the share from the last
+/// step (module docs): a step from the left of the root lands right of it (Φ convex), and from
+/// there the iterates descend monotonically; the error after a step |Δu| is ≤ Δu².
+#[inline]
+fn newton(c1: f64, c2: f64, k: f64, small_is_sliding: bool, start: f64) -> Result<Breakaway> {
     let lo = (k - c2 * std::f64::consts::LN_2) / c1;
-    let mut u = (k / c1).min(-std::f64::consts::LN_2);
+    let hi = (k / c1).min(-std::f64::consts::LN_2);
+    // max-then-min, not clamp: lo and hi coincide at r_a = 1/2 and may cross by rounding.
+    let mut u = start.max(lo).min(hi);
     for _ in 0..BRUSH_ROOT_MAX_ITER {
         let e = u.exp();
         let l1 = (-e).ln_1p();
         let phi = c1 * u - c2 * l1 - k;
-        if phi <= 0.0 {
-            // The root, to rounding (Φ is convex: the iterates approach from Φ > 0).
-            return Ok(Breakaway::from_small(u, small_is_sliding));
-        }
         let dphi = c1 + c2 * e / (1.0 - e);
         let step = phi / dphi;
-        let next = (u - step).max(lo);
-        if (u - next).abs() <= BRUSH_ROOT_UTOL * u.abs().max(1.0) {
-            return Ok(Breakaway::from_small(next, small_is_sliding));
+        if step.abs() <= BRUSH_ROOT_UTOL {
+            // e^(u − Δu) = e (1 − Δu + Δu²/2) and ln(1 − e^(u−Δu)) = l1 − (e^(u−Δu) − e)/(1 − e),
+            // both to O(Δu³) ≤ 1e-24 relative: no further exp or log.
+            let small = e * (1.0 - step * (1.0 - 0.5 * step));
+            let ln_large = l1 - (small - e) / (1.0 - e);
+            let u = u - step;
+            let large = 1.0 - small;
+            return Ok(if small_is_sliding {
+                Breakaway { adhesion: large, sliding: small, ln_adhesion: ln_large, ln_sliding: u }
+            } else {
+                Breakaway { adhesion: small, sliding: large, ln_adhesion: u, ln_sliding: ln_large }
+            });
         }
-        u = next;
+        u = (u - step).max(lo).min(hi);
     }
     Err(Error::NoConvergence {
         method: "brush breakaway (Newton in ln α)",
-        reason: format!(
-            "n = {n}, ln r_a = {ln_ra}: no convergence in {BRUSH_ROOT_MAX_ITER} steps, last u = {u}"
-        ),
+        reason: format!("Φ(u) = {c1} u − {c2} ln(1 − eᵘ) − {k}: no convergence in {BRUSH_ROOT_MAX_ITER} steps, last u = {u}"),
     })
+}
+
+/// Any 0 < n < 1: Newton's method on Φ for the smaller share started at the asymptote
+/// u₀ = K/c₁ (module docs). The reference solver; [`BreakawaySolver`] starts closer.
+pub fn breakaway_newton(n: f64, ln_ra: f64) -> Result<Breakaway> {
+    let (c1, c2, k, small_is_sliding) = coefficients(n, ln_ra);
+    newton(c1, c2, k, small_is_sliding, k / c1)
+}
+
+/// A cubic Hermite table of the root u(ln r_a) on one side of r_a = 1/2.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct StartTable {
+    rho0: f64,
+    inv_h: f64,
+    h: f64,
+    /// (u, du/dρ) at ρ₀ + j h.
+    pub(crate) nodes: Vec<(f64, f64)>,
+}
+
+impl StartTable {
+    /// Nodes from `lo` to `hi` (ρ = ln r_a) spaced at most `h_max`, the last exactly at `hi` (so
+    /// that every node is on the same side of r_a = 1/2); empty if lo ≥ hi.
+    fn build(n: f64, lo: f64, hi: f64, h_max: f64) -> Result<Self> {
+        let count = if hi > lo { ((hi - lo) / h_max).ceil() as usize + 1 } else { 0 };
+        let h = if count > 1 { (hi - lo) / (count - 1) as f64 } else { h_max };
+        let nodes = (0..count)
+            .map(|j| {
+                let rho = if j + 1 == count { hi } else { lo + j as f64 * h };
+                let (c1, c2, _, small_is_sliding) = coefficients(n, rho);
+                let b = breakaway_newton(n, rho)?;
+                let (u, e) =
+                    if small_is_sliding { (b.ln_sliding, b.sliding) } else { (b.ln_adhesion, b.adhesion) };
+                // Φ(u) = K(ρ), dK/dρ = ±1 (α_s side / α_a side): du/dρ = ±1/Φ'(u).
+                let dphi = c1 + c2 * e / (1.0 - e);
+                Ok((u, if small_is_sliding { 1.0 / dphi } else { -1.0 / dphi }))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(StartTable { rho0: lo, inv_h: 1.0 / h, h, nodes })
+    }
+
+    /// The interpolated u at ρ, or None outside the table.
+    #[inline]
+    pub(crate) fn start(&self, rho: f64) -> Option<f64> {
+        let t = (rho - self.rho0) * self.inv_h;
+        if t.is_nan() || t < 0.0 || t >= (self.nodes.len().saturating_sub(1)) as f64 {
+            return None;
+        }
+        let j = t as usize;
+        let f = t - j as f64;
+        let ((u0, d0), (u1, d1)) = (self.nodes[j], self.nodes[j + 1]);
+        let (f2, f3) = (f * f, f * f * f);
+        let h00 = 2.0 * f3 - 3.0 * f2 + 1.0;
+        let h10 = f3 - 2.0 * f2 + f;
+        let h01 = 3.0 * f2 - 2.0 * f3;
+        let h11 = f3 - f2;
+        Some(h00 * u0 + h01 * u1 + self.h * (h10 * d0 + h11 * d1))
+    }
+}
+
+/// The breakaway point for one exponent n, with Newton's iteration started from a table where
+/// the asymptote is poor (so that one step reaches rounding; [`BRUSH_TABLE_ASYMPTOTE_TOL`],
+/// [`BRUSH_TABLE_STEP`]), and the closed forms for n = 0 and n = 1/3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BreakawaySolver {
+    n: f64,
+    /// ρ ≤ −ln 2 (unknown ln α_s) and ρ > −ln 2 (unknown ln α_a); empty for n = 0, 1/3.
+    pub(crate) tables: [StartTable; 2],
+}
+
+impl BreakawaySolver {
+    /// The solver for `n` in [0, 1) (checked by the caller).
+    ///
+    /// # Errors
+    /// [`Error::NoConvergence`] if a table root failed (not observed).
+    pub fn new(n: f64) -> Result<Self> {
+        let empty = || StartTable { rho0: 0.0, inv_h: 1.0, h: 1.0, nodes: Vec::new() };
+        if n == 0.0 || n == N_HERTZ {
+            return Ok(BreakawaySolver { n, tables: [empty(), empty()] });
+        }
+        let (ln4, ln2, tol) = (4f64.ln(), std::f64::consts::LN_2, BRUSH_TABLE_ASYMPTOTE_TOL);
+        // The asymptote's error in u is ≈ (c₂/c₁) × the smaller share at u₀: tabulate where
+        // that exceeds `tol` (module docs for c₁, c₂ on each side).
+        let lo_s = (1.0 - n) * (tol * (1.0 - n) / n).ln() - n * ln4;
+        let hi_a = -n * (tol * n / (1.0 - n)).ln() - n * ln4;
+        Ok(BreakawaySolver {
+            n,
+            tables: [
+                StartTable::build(n, lo_s, -ln2, BRUSH_TABLE_STEP * (1.0 - n))?,
+                StartTable::build(n, -ln2 + 1e-12, hi_a, BRUSH_TABLE_STEP * n)?,
+            ],
+        })
+    }
+
+    /// The breakaway point at ln r_a (`±∞` allowed).
+    #[inline]
+    pub fn solve(&self, ln_ra: f64) -> Result<Breakaway> {
+        let n = self.n;
+        if ln_ra == f64::NEG_INFINITY {
+            return Ok(Breakaway::STICK);
+        }
+        if ln_ra == f64::INFINITY {
+            return Ok(Breakaway::SLIDE);
+        }
+        if n == 0.0 {
+            return Ok(breakaway_amontons(ln_ra));
+        }
+        if n == N_HERTZ {
+            return Ok(breakaway_hertz(ln_ra));
+        }
+        let (c1, c2, k, small_is_sliding) = coefficients(n, ln_ra);
+        let table = &self.tables[usize::from(!small_is_sliding)];
+        let start = table.start(ln_ra).unwrap_or(k / c1);
+        newton(c1, c2, k, small_is_sliding, start)
+    }
 }
 
 /// μ/μ_0 of the power-law brush model for one exponent n and ratio γ (module docs).
@@ -177,6 +307,8 @@ pub struct PowerLawForce {
     stick: f64,
     /// (3/2) 4^(1−n).
     slide: f64,
+    /// 3γ.
+    gamma3: f64,
 }
 
 impl PowerLawForce {
@@ -188,6 +320,7 @@ impl PowerLawForce {
             beta: SymmetricBeta::new(2.0 - n),
             stick: 3.0 * gamma / four_n,
             slide: 6.0 / four_n,
+            gamma3: 3.0 * gamma,
         }
     }
 
@@ -214,6 +347,13 @@ impl PowerLawForce {
     #[inline]
     pub fn mu_ratio(&self, b: &Breakaway) -> f64 {
         self.stick_term(b) + self.slide_term(b)
+    }
+
+    /// μ/μ_0 at the breakaway point `b` of ratio r_a = S_a/S*_aC (finite; the stick term is then
+    /// 3γ r_a α_a², one multiplication instead of a power).
+    #[inline]
+    pub fn mu_ratio_at(&self, b: &Breakaway, ra: f64) -> f64 {
+        self.gamma3 * ra * b.adhesion * b.adhesion + self.slide_term(b)
     }
 
     /// μ/μ_0 of the locked wheel (S = 1, full sliding): (3/2) 4^(1−n) B(2 − n, 2 − n).

@@ -27,7 +27,7 @@ use rayon::prelude::*;
 use crate::error::{check_positive, Error, Result};
 use crate::parallel;
 use crate::tolerances::TIRE_PAR_CHUNK;
-use brush::{breakaway, ln_ratio, Breakaway, PowerLawForce};
+use brush::{Breakaway, BreakawaySolver, PowerLawForce};
 
 /// The tire of the brush model: geometry, stiffness and the power-law local friction.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,6 +40,7 @@ pub struct BrushTire {
     mu_s: f64,
     n: f64,
     force: PowerLawForce,
+    solver: BreakawaySolver,
 }
 
 /// μ(S) and its parts at every slip of a [`BrushTire::curve`] call.
@@ -153,6 +154,7 @@ impl BrushTire {
             mu_s,
             n,
             force: PowerLawForce::new(n, mu_s / mu0),
+            solver: BreakawaySolver::new(n)?,
         };
         // Derived quantities must be finite (C_s overflows for kx ~ 1e308, S*_aC underflows…).
         let derived = [
@@ -224,11 +226,16 @@ impl BrushTire {
         &self.force
     }
 
-    /// The breakaway point and μ at one slip S in [0, 1] (not checked).
+    /// The breakaway point and μ at one slip S in [0, 1] (not checked); `inv_sac` = 1/S*_aC.
     #[inline]
-    pub fn at(&self, slip: f64, ln_sac: f64) -> Result<(Breakaway, f64)> {
-        let b = breakaway(self.n, ln_ratio(slip, ln_sac))?;
-        Ok((b, self.mu0 * self.force.mu_ratio(&b)))
+    pub fn at(&self, slip: f64, inv_sac: f64) -> Result<(Breakaway, f64)> {
+        if slip >= 1.0 {
+            return Ok((Breakaway::SLIDE, self.mu0 * self.force.locked()));
+        }
+        // r_a = S_a/S*_aC = S/((1 − S) S*_aC), finite for S < 1.
+        let ra = slip / (1.0 - slip) * inv_sac;
+        let b = self.solver.solve(ra.ln())?;
+        Ok((b, self.mu0 * self.force.mu_ratio_at(&b, ra)))
     }
 
     /// μ(S) and its parts at every slip (each in [0, 1]), in parallel.
@@ -251,7 +258,7 @@ impl BrushTire {
                 return Err(Error::data("out", format!("{} values for {len} slips", v.len())));
             }
         }
-        let ln_sac = self.critical_adhesional_slip().ln();
+        let inv_sac = 1.0 / self.critical_adhesional_slip();
         let fz = self.load;
         parallel::install(|| {
             (
@@ -265,7 +272,7 @@ impl BrushTire {
                 .into_par_iter()
                 .try_for_each(|(s, mu, f, aa, as_, sa)| {
                     for i in 0..s.len() {
-                        let (b, m) = self.at(s[i], ln_sac)?;
+                        let (b, m) = self.at(s[i], inv_sac)?;
                         mu[i] = m;
                         f[i] = m * fz;
                         aa[i] = b.adhesion;

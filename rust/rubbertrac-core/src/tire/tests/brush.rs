@@ -106,7 +106,22 @@ fn peak_is_the_maximum_of_a_dense_curve() {
         let c = t.curve(&slips).unwrap();
         let best = c.mu.iter().copied().fold(f64::MIN, f64::max);
         assert!(p.mu >= best - 1e-14 && p.mu - best < 1e-6, "n {n} γ {g}: {} vs {best}", p.mu);
-        let (_, m) = t.at(p.slip, t.critical_adhesional_slip().ln()).unwrap();
+        let (_, m) = t.at(p.slip, 1.0 / t.critical_adhesional_slip()).unwrap();
         assert!((m - p.mu).abs() < 1e-13);
+    }
+}
+
+#[test]
+fn tabulated_start_gives_the_reference_root() {
+    for &n in &[1e-6, 0.01, 0.2, 0.5, 0.77, 0.99, 0.999_999] {
+        let solver = BreakawaySolver::new(n).unwrap();
+        for k in 0..20_000 {
+            let ln_ra = -60.0 + k as f64 * 0.006;
+            let a = solver.solve(ln_ra).unwrap();
+            let b = breakaway_newton(n, ln_ra).unwrap();
+            for (x, y, l) in [(a.adhesion, b.adhesion, b.ln_adhesion), (a.sliding, b.sliding, b.ln_sliding)] {
+                assert!((x - y).abs() <= 4e-16 * (2.0 + l.abs()) * y, "n {n} ln r_a {ln_ra}: {a:?} vs {b:?}");
+            }
+        }
     }
 }

@@ -1,0 +1,308 @@
+"""The brush model with any local friction law μ(p) or μ(p, v_s), integrated over the patch.
+
+MODEL.md §6, "beyond the paper": instead of the power law μ_0 (p/p_m)^(−n), the kinetic
+coefficient of the sliding zone is any positive law of the pressure — a table, a callable,
+or the full friction model of a later module as a vectorised callable of pressure and
+sliding velocity with v_s = S v_x (μ–slip curves that depend on vehicle speed, Fig. 2).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rubbertrac_rs import _core
+from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._validation import as_float_array, positive, positive_int
+from rubbertrac_rs.tire._brush import BrushCurve, BrushPeak, as_slips, curve_from_arrays
+
+__all__ = ["GeneralBrushTire"]
+
+#: Default pressure grid on which a callable law is sampled: p_m × 10^k for k from
+#: −PRESSURE_DECADES to 0 in steps of 1/PRESSURE_POINTS_PER_DECADE (241 nodes). Between the
+#: nodes ln μ is interpolated over ln p by PCHIP, which is exact for a power law; for a law
+#: whose log–log slope changes by 0.5 per decade the interpolation error is ~1e-7 relative.
+#: Below 1e-6 p_m (the last 2.5e-7 of the contact length at either end) the law is continued
+#: as the power law of its end slope.
+PRESSURE_DECADES = 6
+PRESSURE_POINTS_PER_DECADE = 40
+
+#: Slips per call of a velocity-dependent callable (its arrays are rows × pressure nodes).
+SLIPS_PER_CALL = 2048
+
+
+def static_law(mu_kinetic: NDArray[np.float64], mu_s: float) -> NDArray[np.float64]:
+    """**[reading]** The static coefficient on the pressure nodes from the kinetic one.
+
+    The brush model needs the static limit μ_st(p) p of the stick zone (Eq. 21a) beside the
+    kinetic law. The paper's power-law model has μ_st = μ_s (p/p_m)^(−n), the kinetic law's
+    pressure dependence scaled to μ_s at p_m (MODEL.md §6, Eq. 28). For a general law the same
+    reading is kept: μ_st(p, v) = μ_s · μ(p, v)/μ(p_m, v) — the kinetic law's shape at the
+    slip's own sliding velocity, equal to μ_s at the peak pressure. The nodes' last column is
+    p = p_m. This is the one place where that choice is made.
+    """
+    return mu_s * mu_kinetic / mu_kinetic[..., -1:]
+
+
+def _checked_values(name: str, values: Any, shape: tuple[int, ...], where: str) -> NDArray[Any]:
+    try:
+        arr = np.broadcast_to(np.asarray(values, dtype=np.float64), shape)
+    except (ValueError, TypeError) as e:
+        raise InvalidDataError(
+            f"{name}: the law returned values that do not fit the {shape} {where} ({e})"
+        ) from None
+    bad = ~(np.isfinite(arr) & (arr > 0.0))
+    if bad.any():
+        i = np.unravel_index(int(np.argmax(bad)), shape)
+        raise InvalidDataError(
+            f"{name}: the law returned {arr[i]} at {where} index {tuple(int(j) for j in i)}; "
+            "a friction coefficient must be finite and > 0"
+        )
+    return arr
+
+
+class GeneralBrushTire:
+    """A brush tire whose local kinetic friction is any law μ(p) or μ(p, v_s) (MODEL.md §6).
+
+    The geometry, stiffness, pressure distribution and slip are those of :class:`BrushTire`
+    (Eqs. 18–20, 24–26); the sliding stress is μ(p) p and the static limit μ_st(p) p with
+    the reading of :func:`static_law` (μ_st = μ_s μ(p, v)/μ(p_m, v)). With μ = μ_0 (p/p_m)^(−n)
+    this is exactly :class:`BrushTire` (tested: 1e-10 relative).
+
+    Parameters
+    ----------
+    load, contact_length, width, kx : float
+        F_z (N), l (m), w (m), k_x (N/m³), each finite and > 0.
+    mu : callable or (pressure, mu) pair of arrays
+        The local kinetic friction coefficient:
+
+        * a table ``(pressure, mu)``: pressures in Pa, strictly increasing, finite, > 0,
+          reaching at least p_m; μ finite and > 0. Used at its own nodes.
+        * a callable ``mu(pressure)`` (``vehicle_speed`` None), or ``mu(pressure, velocity)``
+          (``vehicle_speed`` given): called with float64 arrays of equal shape — pressure in Pa,
+          velocity the sliding velocity v_s = S v_x in m/s, one row per slip — and returning an
+          array of that shape (or broadcastable to it) of finite values > 0. It is called in
+          Python, vectorised, once for the whole grid (a velocity-dependent law: once per
+          ``SLIPS_PER_CALL`` slips), never from the parallel Rust kernel. This is the
+          interface for a friction model such as μ_k(σ0, v) of MODEL.md §4: pass
+          ``lambda p, v: model(p, v).mu`` with the temperature fixed inside.
+    mu_s : float
+        Static coefficient at p = p_m, > 0.
+    vehicle_speed : float or None
+        v_x in m/s, > 0, for a velocity-dependent callable; None for μ(p).
+    pressure_grid : array_like or None
+        The nodes at which a callable is sampled (Pa, strictly increasing, > 0, reaching p_m;
+        values above p_m are not needed). Default: ``PRESSURE_POINTS_PER_DECADE`` log-spaced
+        nodes per decade over ``PRESSURE_DECADES`` decades below p_m.
+
+    Notes
+    -----
+    Numerics (rubbertrac_core::tire::general): between the nodes ln μ is interpolated over
+    ln p by PCHIP (monotone, exact for a power law), below the lowest node continued as a power
+    law with the end slope. Per slip, the breakaway point α_a is the first x where the stick
+    stress k_x S_a x l reaches μ_st(p(x)) p(x): a scan of 641 points uniform in ln(x/(1 − x))
+    over 4e-18 … 1 − 4e-18, refined by the Illinois method to rounding (a first crossing that
+    enters and leaves within one scan cell is not seen). The sliding force
+    (3/2) ∫_{α_a}^1 μ(p(x)) 4x(1 − x) dx (F_x/F_z, Eqs. 24–27) is integrated by tanh–sinh
+    quadrature (225 nodes), exponentially convergent despite the (1 − x)^(1−n) end behaviour
+    of a power law. Cost: ~10 µs per slip plus the law's own sampling.
+
+    Examples
+    --------
+    >>> import numpy as np, rubbertrac_rs as rt
+    >>> law = lambda p, v: 0.9 * (p / 2e5) ** -0.2 * (1 + 0.1 * np.log10(1 + v))
+    >>> tire = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=law, mu_s=1.1, vehicle_speed=20.0)
+    >>> c = tire.curve([0.05, 0.2, 1.0])
+    >>> [round(float(m), 3) for m in c.mu]
+    [0.666, 1.022, 1.081]
+    """
+
+    def __init__(
+        self,
+        load: float,
+        contact_length: float,
+        width: float,
+        kx: float,
+        *,
+        mu: Callable[..., ArrayLike] | tuple[ArrayLike, ArrayLike],
+        mu_s: float,
+        vehicle_speed: float | None = None,
+        pressure_grid: ArrayLike | None = None,
+    ) -> None:
+        self.load = positive("load", load)
+        self.contact_length = positive("contact_length", contact_length)
+        self.width = positive("width", width)
+        self.kx = positive("kx", kx)
+        self.mu_s = positive("mu_s", mu_s)
+        self.vehicle_speed = (
+            None if vehicle_speed is None else positive("vehicle_speed", vehicle_speed)
+        )
+        pm = 1.5 * self.load / (self.width * self.contact_length)
+        if not (math.isfinite(pm) and pm > 0.0):
+            raise InvalidParameterError(
+                f"load, contact_length, width: p_m = 3 F_z/(2 w l) = {pm} is not finite and > 0"
+            )
+        self.p_m = pm
+        if callable(mu):
+            self._func: Callable[..., ArrayLike] | None = mu
+            if pressure_grid is None:
+                k = PRESSURE_DECADES * PRESSURE_POINTS_PER_DECADE
+                grid = pm * 10.0 ** (np.arange(-k, 1) / PRESSURE_POINTS_PER_DECADE)
+                grid[-1] = pm
+            else:
+                grid = self._pressures("pressure_grid", pressure_grid)
+            self._p = grid
+            self._table: NDArray[np.float64] | None = None
+            if self.vehicle_speed is None:
+                vals = _checked_values("mu", mu(grid.copy()), grid.shape, "pressure_grid")
+                self._table = np.ascontiguousarray(vals, dtype=np.float64)
+        else:
+            if self.vehicle_speed is not None:
+                raise InvalidParameterError(
+                    "vehicle_speed: a (pressure, mu) table has no velocity dependence; "
+                    "pass a callable mu(pressure, velocity) or vehicle_speed=None"
+                )
+            if pressure_grid is not None:
+                raise InvalidParameterError("pressure_grid: only for a callable mu")
+            try:
+                p_raw, m_raw = mu
+            except (TypeError, ValueError):
+                raise InvalidParameterError(
+                    "mu must be a callable or a (pressure, mu) pair of arrays, "
+                    f"got {type(mu).__name__}"
+                ) from None
+            self._func = None
+            self._p = self._pressures("pressure", p_raw)
+            m = as_float_array("mu", m_raw, ndim=(1,))
+            if m.shape != self._p.shape:
+                raise InvalidDataError(f"mu: {m.size} values for {self._p.size} pressures")
+            self._table = np.ascontiguousarray(_checked_values("mu", m, m.shape, "table"))
+        self._ln_p = np.log(self._p)
+
+    def _pressures(self, name: str, value: ArrayLike) -> NDArray[np.float64]:
+        p = as_float_array(name, value, ndim=(1,))
+        if p.size < 2:
+            raise InvalidDataError(f"{name}: {p.size} pressure; at least 2 are needed")
+        bad = ~(np.isfinite(p) & (p > 0.0))
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise InvalidDataError(f"{name}: value {p[i]} at index {i} is not a pressure > 0 (Pa)")
+        d = np.diff(p) <= 0
+        if d.any():
+            i = int(np.argmax(d))
+            raise InvalidDataError(
+                f"{name}: values {p[i]} and {p[i + 1]} at indices {i}, {i + 1}; "
+                "pressures must be strictly increasing"
+            )
+        if p[-1] < self.p_m * (1 - 1e-9):
+            raise InvalidDataError(
+                f"{name}: the last pressure {p[-1]} Pa is below the peak pressure "
+                f"p_m = {self.p_m} Pa of the patch; the law must cover [0, p_m]"
+            )
+        return p
+
+    def _run(self, flat: NDArray[np.float64]) -> tuple[Any, ...]:
+        g = (self.load, self.contact_length, self.width, self.kx)
+        if self._table is not None:
+            lk = np.log(self._table)
+            ls = np.log(static_law(self._table, self.mu_s))
+            return tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, 1, flat))
+        assert self._func is not None and self.vehicle_speed is not None
+        parts: list[tuple[Any, ...]] = []
+        for start in range(0, flat.size, SLIPS_PER_CALL):
+            s = flat[start : start + SLIPS_PER_CALL]
+            # S = 0 has no sliding zone: its row is never used; sample it at the smallest
+            # positive speed of the chunk (or v_x) so that the law needs no v = 0.
+            v = s * self.vehicle_speed
+            pos = v[v > 0]
+            v = np.where(v > 0, v, pos.min() if pos.size else self.vehicle_speed)
+            shape = (s.size, self._p.size)
+            pp = np.ascontiguousarray(np.broadcast_to(self._p, shape))
+            vv = np.ascontiguousarray(np.broadcast_to(v[:, None], shape))
+            vals = _checked_values("mu", self._func(pp, vv), shape, "(slip, pressure)")
+            lk = np.ascontiguousarray(np.log(vals)).reshape(-1)
+            ls = np.ascontiguousarray(np.log(static_law(vals, self.mu_s))).reshape(-1)
+            parts.append(tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, s.size, s)))
+        return tuple(np.concatenate([p[i] for p in parts]) for i in range(5))
+
+    def curve(self, slip: ArrayLike) -> BrushCurve:
+        """μ(S) and the split of the patch at every slip (Eqs. 18–27 with the general law).
+
+        Parameters
+        ----------
+        slip : array_like
+            Slips S in [0, 1], any shape.
+
+        Returns
+        -------
+        BrushCurve
+
+        Raises
+        ------
+        InvalidDataError
+            A slip outside [0, 1] or NaN; the law returning values that are not finite and
+            > 0 or of the wrong shape.
+        """
+        flat, shape = as_slips(slip)
+        bad = ~((flat >= 0.0) & (flat <= 1.0))
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise InvalidDataError(f"slip: value {flat[i]} at index {i} is not a slip in [0, 1]")
+        return curve_from_arrays(flat, shape, self._run(flat))
+
+    def peak(self, *, points: int = 401, xtol: float = 1e-10) -> BrushPeak:
+        """The maximum of μ(S), found numerically.
+
+        μ is evaluated on ``points`` slips (half uniform on [0, 1], half log-spaced from
+        1e-4), and the best is refined by golden-section search on its neighbours to
+        ``xtol`` in S. ``interior`` is False when the maximum is at S = 1;
+        ``critical_slip`` is the first grid slip with α_a = 0, if any (None otherwise).
+
+        Raises
+        ------
+        InvalidParameterError
+            ``points`` < 8 or ``xtol`` not in (0, 0.01].
+        """
+        m = positive_int("points", points, minimum=8, maximum=1_000_000)
+        tol = positive("xtol", xtol)
+        if tol > 0.01:
+            raise InvalidParameterError(f"xtol must be in (0, 0.01], got {tol}")
+        grid = np.unique(
+            np.concatenate([np.linspace(0, 1, m // 2), np.geomspace(1e-4, 1, m - m // 2)])
+        )
+        c = self.curve(grid)
+        i = int(np.argmax(c.mu))
+        full = np.flatnonzero(c.adhesion_ratio == 0.0)
+        crit = float(grid[full[0]]) if full.size and grid[full[0]] < 1.0 else None
+        lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+        f = lambda s: float(self.curve(np.array([s])).mu[0])  # noqa: E731
+        r = (math.sqrt(5.0) - 1.0) / 2.0
+        a, b = float(lo), float(hi)
+        x1, x2 = b - r * (b - a), a + r * (b - a)
+        f1, f2 = f(x1), f(x2)
+        while b - a > tol:
+            if f1 >= f2:
+                b, x2, f2 = x2, x1, f1
+                x1 = b - r * (b - a)
+                f1 = f(x1)
+            else:
+                a, x1, f1 = x1, x2, f2
+                x2 = a + r * (b - a)
+                f2 = f(x2)
+        cands = [(float(c.mu[i]), float(grid[i])), (f1, x1), (f2, x2)]
+        best_mu, best_s = max(cands)
+        at = self.curve(np.array([best_s]))
+        interior = best_s < 1.0 and best_mu > float(c.mu[-1])
+        return BrushPeak(
+            best_s,
+            best_mu,
+            best_mu * self.load,
+            float(at.adhesion_ratio[0]),
+            float(at.sliding_ratio[0]),
+            bool(interior),
+            crit,
+        )
