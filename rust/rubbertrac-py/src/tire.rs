@@ -14,6 +14,8 @@ use crate::errors::to_py;
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
 /// (mu, force, adhesion_ratio, sliding_ratio, adhesional_slip).
+/// (slip velocity, deformation velocity, sliding velocity, deformation_only).
+type SharesArrays<'py> = (Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, bool>);
 type CurveArrays<'py> = (Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, f64>);
 
 fn curve_arrays(py: Python<'_>, c: Curve) -> CurveArrays<'_> {
@@ -141,7 +143,7 @@ fn slip_shares<'py>(
     slip: PyReadonlyArray1<'py, f64>,
     vehicle_speed: PyReadonlyArray1<'py, f64>,
     deformation_ratio: PyReadonlyArray1<'py, f64>,
-) -> PyResult<(Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, bool>)> {
+) -> PyResult<SharesArrays<'py>> {
     let (s, v, r) = (
         slice1("slip", &slip)?,
         slice1("vehicle_speed", &vehicle_speed)?,
