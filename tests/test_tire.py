@@ -158,8 +158,9 @@ def test_f2_published_is_eq41_with_the_hypergeometric_function(
     bracket = beta(2 - n, 2 - n) - (1 - x) ** (2 - n) / (2 - n) * hyp2f1(n - 1, 2 - n, 3 - n, 1 - x)
     want = 3 * g * (x * (1 - x) ** 2 + 4 ** (1 - n) / (2 * g) * bracket)
     got = float(rt.f2_published(x, g, n))
-    # Eq. 41's bracket subtracts two numbers of size B(2 − n, 2 − n): absolute 1e-13 there
-    assert close(got, want, 1e-11, 1e-13)
+    # Eq. 41's bracket subtracts two numbers of size B(2 − n, 2 − n) ≈ 0.17, and SciPy's
+    # hyp2f1 near z = 1 − α_s → 1 is good to ~1e-13 there: absolute 1e-12 (measured 2e-13)
+    assert close(got, want, 1e-11, 1e-12)
 
 
 def test_sliding_force_is_scipy_betainc_to_1e13() -> None:

@@ -296,7 +296,64 @@ impl BreakawaySolver {
         let start = table.start(ln_ra).unwrap_or(k / c1);
         newton(c1, c2, k, small_is_sliding, start)
     }
+
+    /// [`BreakawaySolver::solve`] for [`BLOCK`] finite ln r_a at once, stage by stage (every
+    /// stage a loop over independent points), so that the latency of one point's chain of
+    /// ln → exp → ln1p → division overlaps with the others'. The same operations as `solve`;
+    /// a point whose first Newton step is not final (not observed) continues in `solve`.
+    ///
+    /// # Errors
+    /// As [`BreakawaySolver::solve`].
+    #[inline]
+    pub fn solve_block(&self, ln_ra: &[f64; BLOCK], out: &mut [Breakaway; BLOCK]) -> Result<()> {
+        let n = self.n;
+        if n == 0.0 || n == N_HERTZ || ln_ra.iter().any(|v| !v.is_finite()) {
+            for (o, &l) in out.iter_mut().zip(ln_ra) {
+                *o = self.solve(l)?;
+            }
+            return Ok(());
+        }
+        let mut c = [(0.0, 0.0, 0.0, false); BLOCK];
+        let mut u = [0.0; BLOCK];
+        for i in 0..BLOCK {
+            c[i] = coefficients(n, ln_ra[i]);
+            let (c1, c2, k, side) = c[i];
+            let start = self.tables[usize::from(!side)].start(ln_ra[i]).unwrap_or(k / c1);
+            let lo = (k - c2 * std::f64::consts::LN_2) / c1;
+            let hi = (k / c1).min(-std::f64::consts::LN_2);
+            u[i] = start.max(lo).min(hi);
+        }
+        let mut e = [0.0; BLOCK];
+        for i in 0..BLOCK {
+            e[i] = u[i].exp();
+        }
+        let mut l1 = [0.0; BLOCK];
+        for i in 0..BLOCK {
+            l1[i] = (-e[i]).ln_1p();
+        }
+        for i in 0..BLOCK {
+            let (c1, c2, k, side) = c[i];
+            let step = (c1 * u[i] - c2 * l1[i] - k) / (c1 + c2 * e[i] / (1.0 - e[i]));
+            if step.abs() <= BRUSH_ROOT_UTOL {
+                // as in `newton`: the share after the step, to O(Δu³)
+                let small = e[i] * (1.0 - step * (1.0 - 0.5 * step));
+                let ln_large = l1[i] - (small - e[i]) / (1.0 - e[i]);
+                let (uu, large) = (u[i] - step, 1.0 - small);
+                out[i] = if side {
+                    Breakaway { adhesion: large, sliding: small, ln_adhesion: ln_large, ln_sliding: uu }
+                } else {
+                    Breakaway { adhesion: small, sliding: large, ln_adhesion: uu, ln_sliding: ln_large }
+                };
+            } else {
+                out[i] = newton(c1, c2, k, side, u[i] - step)?;
+            }
+        }
+        Ok(())
+    }
 }
+
+/// Points per block of [`BreakawaySolver::solve_block`].
+pub const BLOCK: usize = 8;
 
 /// μ/μ_0 of the power-law brush model for one exponent n and ratio γ (module docs).
 #[derive(Debug, Clone, PartialEq)]

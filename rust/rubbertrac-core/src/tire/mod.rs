@@ -27,7 +27,7 @@ use rayon::prelude::*;
 use crate::error::{check_positive, Error, Result};
 use crate::parallel;
 use crate::tolerances::TIRE_PAR_CHUNK;
-use brush::{Breakaway, BreakawaySolver, PowerLawForce};
+use brush::{Breakaway, BreakawaySolver, PowerLawForce, BLOCK};
 
 /// The tire of the brush model: geometry, stiffness and the power-law local friction.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,11 +62,41 @@ impl Curve {
     /// Zeroed outputs for `len` slips.
     pub fn zeros(len: usize) -> Self {
         Curve {
-            mu: vec![0.0; len],
-            force: vec![0.0; len],
-            adhesion_ratio: vec![0.0; len],
-            sliding_ratio: vec![0.0; len],
-            adhesional_slip: vec![0.0; len],
+            mu: output(len),
+            force: output(len),
+            adhesion_ratio: output(len),
+            sliding_ratio: output(len),
+            adhesional_slip: output(len),
+        }
+    }
+}
+
+/// A zeroed output array. Large ones are fresh memory (calloc maps zero pages) that the kernel
+/// faults in page by page as the kernel writes it: 4 KiB pages cost ~50 ns per slip over five
+/// outputs (measured on the 2-core VM, 10⁷ slips), more than the numerics; on Linux the array
+/// is therefore advised for transparent huge pages (2 MiB), which removes almost all faults.
+pub fn output(len: usize) -> Vec<f64> {
+    let v = vec![0.0f64; len];
+    #[cfg(target_os = "linux")]
+    advise_huge_pages(&v);
+    v
+}
+
+#[cfg(target_os = "linux")]
+fn advise_huge_pages(v: &[f64]) {
+    const HUGE: usize = 2 << 20;
+    let bytes = std::mem::size_of_val(v);
+    if bytes < 4 * HUGE {
+        return;
+    }
+    let start = v.as_ptr() as usize;
+    let aligned = (start + HUGE - 1) & !(HUGE - 1);
+    let end = (start + bytes) & !(HUGE - 1);
+    if end > aligned {
+        // SAFETY: [aligned, end) lies inside the allocation of `v`; MADV_HUGEPAGE changes only
+        // how the kernel backs the pages, never their contents, and its failure is harmless.
+        unsafe {
+            libc::madvise(aligned as *mut libc::c_void, end - aligned, libc::MADV_HUGEPAGE);
         }
     }
 }
@@ -232,6 +262,9 @@ impl BrushTire {
         if slip >= 1.0 {
             return Ok((Breakaway::SLIDE, self.mu0 * self.force.locked()));
         }
+        if slip <= 0.0 {
+            return Ok((Breakaway::STICK, 0.0));
+        }
         // r_a = S_a/S*_aC = S/((1 − S) S*_aC), finite for S < 1.
         let ra = slip / (1.0 - slip) * inv_sac;
         let b = self.solver.solve(ra.ln())?;
@@ -271,7 +304,35 @@ impl BrushTire {
             )
                 .into_par_iter()
                 .try_for_each(|(s, mu, f, aa, as_, sa)| {
-                    for i in 0..s.len() {
+                    let blocks = s.len() / BLOCK * BLOCK;
+                    let mut b = [Breakaway::STICK; BLOCK];
+                    let (mut ra, mut ln_ra) = ([0.0; BLOCK], [0.0; BLOCK]);
+                    for j in (0..blocks).step_by(BLOCK) {
+                        for i in 0..BLOCK {
+                            // interior slips here; S = 0 and S = 1 are patched below
+                            let x = s[j + i];
+                            let x = if x > 0.0 && x < 1.0 { x } else { 0.5 };
+                            ra[i] = x / (1.0 - x) * inv_sac;
+                        }
+                        for i in 0..BLOCK {
+                            ln_ra[i] = ra[i].ln();
+                        }
+                        self.solver.solve_block(&ln_ra, &mut b)?;
+                        for i in 0..BLOCK {
+                            let x = s[j + i];
+                            let (bb, m) = if x > 0.0 && x < 1.0 {
+                                (b[i], self.mu0 * self.force.mu_ratio_at(&b[i], ra[i]))
+                            } else {
+                                self.at(x, inv_sac)?
+                            };
+                            mu[j + i] = m;
+                            f[j + i] = m * fz;
+                            aa[j + i] = bb.adhesion;
+                            as_[j + i] = bb.sliding;
+                            sa[j + i] = adhesional_slip(x);
+                        }
+                    }
+                    for i in blocks..s.len() {
                         let (b, m) = self.at(s[i], inv_sac)?;
                         mu[i] = m;
                         f[i] = m * fz;
