@@ -106,8 +106,9 @@ def brush_breakaway_brentq(n: float, ln_ra: float) -> tuple[float, float]:
         ln_s = -np.logaddexp(0.0, t)
         return float(ln_ra + n * (np.log(4.0) + ln_a) - (1.0 - n) * ln_s)
 
-    span = (abs(ln_ra) + 50.0) / min(n, 1.0 - n)
-    t = brentq(g, -span, span, xtol=1e-14, rtol=4 * np.finfo(float).eps, maxiter=1000)
+    # |t| ≤ (|ln r_a| + 50)/min(n, 1 − n) brackets the root (n → 0: ln α_a ≈ −ln r_a/n)
+    span = min((abs(ln_ra) + 50.0) / min(n, 1.0 - n), 1.7e308)
+    t = brentq(g, -span, span, xtol=1e-14, rtol=4 * np.finfo(float).eps, maxiter=5000)
     return float(expit(t)), float(expit(-t))
 
 

@@ -214,7 +214,9 @@ slips = st.one_of(
 
 
 @given(
-    n=st.one_of(st.floats(0.0, 0.98), st.sampled_from([0.0, 1 / 3, 1e-3, 0.98])),
+    # n below 1e-6 puts the reference's root at |ln(α_a/α_s)| up to 1e308, beyond brentq: the
+    # limit n → 0 (down to subnormal n) is checked against Eq. 30 below and in the Rust tests
+    n=st.one_of(st.floats(1e-6, 0.98), st.sampled_from([0.0, 1 / 3, 1e-3, 0.98])),
     gamma=st.floats(0.5, 3.0),
     s=st.lists(slips, min_size=1, max_size=8),
 )
@@ -229,6 +231,14 @@ def test_curve_matches_brentq_betainc_reference(n: float, gamma: float, s: list[
         assert close(c.sliding_ratio[i], as_, 1e-12, 1e-280), (slip, c.sliding_ratio[i], as_)
         assert c.adhesional_slip[i] == (math.inf if slip == 1.0 else slip / (1 - slip))
         assert c.force[i] == pytest.approx(c.mu[i] * GEOM[0], rel=1e-15)
+
+
+@pytest.mark.parametrize("n", [5e-324, 1e-300, 1e-12])
+def test_vanishing_exponent_tends_to_the_amontons_curve(n: float) -> None:
+    s = np.linspace(0.0, 1.0, 101)
+    a, b = tire(n, 1.4).curve(s), tire(0.0, 1.4).curve(s)
+    np.testing.assert_allclose(a.mu, b.mu, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(a.adhesion_ratio, b.adhesion_ratio, atol=1e-9)
 
 
 @given(n=st.floats(0.01, 0.95), gamma=st.floats(0.5, 3.0))

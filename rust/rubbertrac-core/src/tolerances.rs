@@ -217,12 +217,15 @@ pub const PRONY_LARGE_X: f64 = 1e100;
 pub const TIRE_PAR_CHUNK: usize = 4096;
 
 /// Step cap of Newton's iteration for the brush breakaway point ([`crate::tire::brush`]). The
-/// iteration descends monotonically from the asymptote and converges quadratically; measured,
-/// it needs ≤ 6 steps (n in (0, 1), r_a over 10^±300), so 100 is never reached in practice.
-pub const BRUSH_ROOT_MAX_ITER: usize = 100;
+/// iteration descends monotonically and converges quadratically once c₁ + c₂eᵘ is dominated by
+/// neither term alone; where c₂eᵘ ≫ c₁ and the root lies far below, each step lowers u by about
+/// 1 (Φ ≈ c₂(eᵘ − e^u*)), at most ln(c₂/(2c₁)) ≤ 710 steps for any n of f64 in (0, 1) — the
+/// extreme n ≲ 1e-6 or ≳ 1 − 1e-6, beyond the start tables. In practice 1 step.
+pub const BRUSH_ROOT_MAX_ITER: usize = 1000;
 
-/// Newton's iteration for the breakaway point stops after a step |Δu| ≤ this (u = ln α): the
-/// error after a step is at most Δu² (Φ''/(2Φ') ≤ 1 on u ≤ −ln 2), i.e. ≤ 1e-16, rounding.
+/// Newton's iteration for the breakaway point stops after a step |Δu| ≤ this (u = ln α), or
+/// ≤ 4ε|u| where u's own rounding is larger (|u| > 1e7: α underflows): the error after a step
+/// is at most Δu² (Φ''/(2Φ') ≤ 1 on u ≤ −ln 2), i.e. ≤ 1e-16, rounding.
 pub const BRUSH_ROOT_UTOL: f64 = 1e-8;
 
 /// The start of Newton's iteration for the breakaway point is tabulated (cubic Hermite in
@@ -234,6 +237,12 @@ pub const BRUSH_TABLE_ASYMPTOTE_TOL: f64 = 1e-8;
 /// the α_s side: u's k-th derivative scales like c₁^(−k)): the cubic Hermite error
 /// h⁴ max|u⁗|/384 is then ≈ 3e-9, so one Newton step reaches rounding.
 pub const BRUSH_TABLE_STEP: f64 = 1.0 / 32.0;
+
+/// Cap on the nodes of each breakaway start table: the α_a side spans ≈ ln 2 + 20n in ln r_a
+/// at spacing n/32, i.e. ≈ 22/n nodes (2200 at n = 0.01); below n ≈ 0.005 (or above
+/// 1 − n ≈ 0.005 on the α_s side) the spacing grows instead, and Newton takes a step or two
+/// more there. 4096 nodes of 16 bytes stay in the L2 cache; building them takes ~0.5 ms.
+pub const BRUSH_TABLE_MAX_NODES: usize = 4096;
 
 /// Terms of each Chebyshev expansion of x^(−a) B(x; a, a) ([`crate::tire::beta`]): on the
 /// worst piece [3/8, 1/2] the series converges like 17.9^(−k), 16 terms reach 1e-20.

@@ -34,7 +34,9 @@
 
 use crate::error::{Error, Result};
 use crate::tire::beta::SymmetricBeta;
-use crate::tolerances::{BRUSH_ROOT_MAX_ITER, BRUSH_ROOT_UTOL, BRUSH_TABLE_ASYMPTOTE_TOL, BRUSH_TABLE_STEP};
+use crate::tolerances::{
+    BRUSH_ROOT_MAX_ITER, BRUSH_ROOT_UTOL, BRUSH_TABLE_ASYMPTOTE_TOL, BRUSH_TABLE_MAX_NODES, BRUSH_TABLE_STEP,
+};
 
 /// The exponent n = 1/3 (Hertzian asperities) for which Eq. 34 is used; compared exactly.
 pub const N_HERTZ: f64 = 1.0 / 3.0;
@@ -148,6 +150,25 @@ fn coefficients(n: f64, ln_ra: f64) -> (f64, f64, f64, bool) {
     }
 }
 
+/// The shares after the final Newton step Δu from u (eᵘ = e, ln(1 − eᵘ) = l1).
+#[inline]
+fn finish(e: f64, l1: f64, u: f64, step: f64, small_is_sliding: bool) -> Breakaway {
+    if step.abs() > BRUSH_ROOT_UTOL {
+        // |u| > 1e7: the share underflows; no expansion in Δu
+        return Breakaway::from_small(u - step, small_is_sliding);
+    }
+    // e^(u − Δu) = e (1 − Δu + Δu²/2) and ln(1 − e^(u−Δu)) = l1 − (e^(u−Δu) − e)/(1 − e),
+    // both to O(Δu³) ≤ 1e-24 relative: no further exp or log.
+    let small = e * (1.0 - step * (1.0 - 0.5 * step));
+    let ln_large = l1 - (small - e) / (1.0 - e);
+    let (u, large) = (u - step, 1.0 - small);
+    if small_is_sliding {
+        Breakaway { adhesion: large, sliding: small, ln_adhesion: ln_large, ln_sliding: u }
+    } else {
+        Breakaway { adhesion: small, sliding: large, ln_adhesion: u, ln_sliding: ln_large }
+    }
+}
+
 /// Newton's iteration on Φ from `start` (clamped into the bracket), the share from the last
 /// step (module docs): a step from the left of the root lands right of it (Φ convex), and from
 /// there the iterates descend monotonically; the error after a step |Δu| is ≤ Δu².
@@ -156,25 +177,19 @@ fn newton(c1: f64, c2: f64, k: f64, small_is_sliding: bool, start: f64) -> Resul
     let lo = (k - c2 * std::f64::consts::LN_2) / c1;
     let hi = (k / c1).min(-std::f64::consts::LN_2);
     // max-then-min, not clamp: lo and hi coincide at r_a = 1/2 and may cross by rounding.
-    let mut u = start.max(lo).min(hi);
+    let mut u = if start.is_nan() { k / c1 } else { start }.max(lo).min(hi);
+    if u == f64::NEG_INFINITY {
+        // K/c₁ overflows (c₁ = n or 1 − n below ~1e-300): the smaller share underflows to 0.
+        return Ok(Breakaway::from_small(u, small_is_sliding));
+    }
     for _ in 0..BRUSH_ROOT_MAX_ITER {
         let e = u.exp();
         let l1 = (-e).ln_1p();
         let phi = c1 * u - c2 * l1 - k;
         let dphi = c1 + c2 * e / (1.0 - e);
         let step = phi / dphi;
-        if step.abs() <= BRUSH_ROOT_UTOL {
-            // e^(u − Δu) = e (1 − Δu + Δu²/2) and ln(1 − e^(u−Δu)) = l1 − (e^(u−Δu) − e)/(1 − e),
-            // both to O(Δu³) ≤ 1e-24 relative: no further exp or log.
-            let small = e * (1.0 - step * (1.0 - 0.5 * step));
-            let ln_large = l1 - (small - e) / (1.0 - e);
-            let u = u - step;
-            let large = 1.0 - small;
-            return Ok(if small_is_sliding {
-                Breakaway { adhesion: large, sliding: small, ln_adhesion: ln_large, ln_sliding: u }
-            } else {
-                Breakaway { adhesion: small, sliding: large, ln_adhesion: u, ln_sliding: ln_large }
-            });
+        if step.abs() <= BRUSH_ROOT_UTOL.max(4.0 * f64::EPSILON * u.abs()) {
+            return Ok(finish(e, l1, u, step, small_is_sliding));
         }
         u = (u - step).max(lo).min(hi);
     }
@@ -205,7 +220,13 @@ impl StartTable {
     /// Nodes from `lo` to `hi` (ρ = ln r_a) spaced at most `h_max`, the last exactly at `hi` (so
     /// that every node is on the same side of r_a = 1/2); empty if lo ≥ hi.
     fn build(n: f64, lo: f64, hi: f64, h_max: f64) -> Result<Self> {
-        let count = if hi > lo { ((hi - lo) / h_max).ceil() as usize + 1 } else { 0 };
+        // At most BRUSH_TABLE_MAX_NODES (n or 1 − n below ~1e-2 would ask for more): a coarser
+        // table only costs Newton steps, not accuracy.
+        let count = if hi > lo && (hi - lo).is_finite() {
+            (((hi - lo) / h_max).ceil().min(BRUSH_TABLE_MAX_NODES as f64 - 1.0) as usize) + 1
+        } else {
+            0
+        };
         let h = if count > 1 { (hi - lo) / (count - 1) as f64 } else { h_max };
         let nodes = (0..count)
             .map(|j| {
@@ -334,16 +355,10 @@ impl BreakawaySolver {
         for i in 0..BLOCK {
             let (c1, c2, k, side) = c[i];
             let step = (c1 * u[i] - c2 * l1[i] - k) / (c1 + c2 * e[i] / (1.0 - e[i]));
-            if step.abs() <= BRUSH_ROOT_UTOL {
-                // as in `newton`: the share after the step, to O(Δu³)
-                let small = e[i] * (1.0 - step * (1.0 - 0.5 * step));
-                let ln_large = l1[i] - (small - e[i]) / (1.0 - e[i]);
-                let (uu, large) = (u[i] - step, 1.0 - small);
-                out[i] = if side {
-                    Breakaway { adhesion: large, sliding: small, ln_adhesion: ln_large, ln_sliding: uu }
-                } else {
-                    Breakaway { adhesion: small, sliding: large, ln_adhesion: uu, ln_sliding: ln_large }
-                };
+            // (u = −∞: the share underflows; `newton` returns it)
+            if u[i] > f64::NEG_INFINITY && step.abs() <= BRUSH_ROOT_UTOL.max(4.0 * f64::EPSILON * u[i].abs())
+            {
+                out[i] = finish(e[i], l1[i], u[i], step, side);
             } else {
                 out[i] = newton(c1, c2, k, side, u[i] - step)?;
             }

@@ -125,3 +125,32 @@ fn tabulated_start_gives_the_reference_root() {
         }
     }
 }
+
+#[test]
+fn extreme_exponents_give_the_limits_and_blocks_equal_single_points() {
+    // n → 0: the Amontons split; n → 1 and subnormal n stay finite, shares in [0, 1]
+    for &n in &[5e-324, f64::MIN_POSITIVE, 1e-300, 1e-12, 0.2, 0.5, 1.0 - 1e-12, 1.0 - f64::EPSILON] {
+        let solver = BreakawaySolver::new(n).unwrap();
+        for k in -40..=40 {
+            let ln_ra = k as f64 * 0.5;
+            let b = solver.solve(ln_ra).unwrap();
+            assert!(
+                (0.0..=1.0).contains(&b.adhesion) && (0.0..=1.0).contains(&b.sliding),
+                "{n} {ln_ra}: {b:?}"
+            );
+            if n < 1e-11 {
+                let a = breakaway_amontons(ln_ra);
+                assert!((a.sliding - b.sliding).abs() < 1e-9, "{n} {ln_ra}: {a:?} {b:?}");
+            }
+        }
+        let t = BrushTire::new(4000.0, 0.15, 0.2, 3e7, 1.0, 1.2, n).unwrap();
+        // 16 slips: the blocked path (8 at a time) and the scalar one
+        let slips: Vec<f64> = (0..16).map(|i| i as f64 / 15.0).collect();
+        let c = t.curve(&slips).unwrap();
+        for (i, &s) in slips.iter().enumerate() {
+            let (b, m) = t.at(s, 1.0 / t.critical_adhesional_slip()).unwrap();
+            assert_eq!((b.adhesion, m), (c.adhesion_ratio[i], c.mu[i]), "n {n} S {s}");
+        }
+        assert!(c.mu.iter().all(|m| m.is_finite() && *m >= 0.0), "{n}: {:?}", c.mu);
+    }
+}
