@@ -109,7 +109,8 @@ class GeneralBrushTire:
     enters and leaves within one scan cell is not seen). The sliding force
     (3/2) ∫_{α_a}^1 μ(p(x)) 4x(1 − x) dx (F_x/F_z, Eqs. 24–27) is integrated by tanh–sinh
     quadrature (225 nodes), exponentially convergent despite the (1 − x)^(1−n) end behaviour
-    of a power law. Cost: ~10 µs per slip plus the law's own sampling.
+    of a power law. Cost: ~15 µs per slip on 2 cores (measured, 10⁴ slips, loaded machine),
+    plus the sampling of the law (~15 µs per slip more for a NumPy μ(p, v)).
 
     Examples
     --------
