@@ -322,6 +322,10 @@ def test_general_law_agrees_with_the_power_law_path(n: float) -> None:
         np.testing.assert_allclose(c.mu, ref.mu, rtol=1e-10, atol=1e-300, err_msg=name)
         np.testing.assert_allclose(c.adhesion_ratio, ref.adhesion_ratio, rtol=1e-9, err_msg=name)
         np.testing.assert_allclose(c.sliding_ratio, ref.sliding_ratio, rtol=1e-9, err_msg=name)
+    g = rt.GeneralBrushTire(*GEOM, mu_s=1.3 * 0.9, **laws["table"])  # type: ignore[arg-type]
+    assert (g.p_m, g.C_s) == pytest.approx((t.p_m, t.C_s), rel=1e-15)
+    assert g.critical_adhesional_slip == pytest.approx(t.critical_adhesional_slip, rel=1e-14)
+    assert g.critical_slip == pytest.approx(t.critical_slip, rel=1e-14)
     gp, tp = rt.GeneralBrushTire(*GEOM, mu_s=1.17, **laws["callable"]).peak(), t.peak()  # type: ignore[arg-type]
     assert gp.mu == pytest.approx(tp.mu, rel=1e-9)
     assert gp.slip == pytest.approx(tp.slip, abs=1e-5)

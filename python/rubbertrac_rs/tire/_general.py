@@ -99,6 +99,15 @@ class GeneralBrushTire:
         values above p_m are not needed). Default: ``PRESSURE_POINTS_PER_DECADE`` log-spaced
         nodes per decade over ``PRESSURE_DECADES`` decades below p_m.
 
+    Attributes
+    ----------
+    load, contact_length, width, kx, mu_s, vehicle_speed : float
+        The parameters (vehicle_speed may be None).
+    p_m : float
+        Peak pressure 3F_z/(2wl) in Pa (Eq. 25).
+    C_s, critical_adhesional_slip, critical_slip : float
+        Eqs. 29, 31, 36 as for :class:`BrushTire`.
+
     Notes
     -----
     Numerics (rubbertrac_core::tire::general): between the nodes ln μ is interpolated over
@@ -183,6 +192,23 @@ class GeneralBrushTire:
                 raise InvalidDataError(f"mu: {m.size} values for {self._p.size} pressures")
             self._table = np.ascontiguousarray(_checked_values("mu", m, m.shape, "table"))
         self._ln_p = np.log(self._p)
+
+    @property
+    def C_s(self) -> float:  # noqa: N802 - the paper's symbol
+        """Slip stiffness C_s = w l² k_x/2 in N (Eq. 29)."""
+        return 0.5 * self.width * self.contact_length**2 * self.kx
+
+    @property
+    def critical_adhesional_slip(self) -> float:
+        """S*_aC = 3μ_s F_z/C_s (Eq. 31), with μ_s the static coefficient at p_m."""
+        return 3.0 * self.mu_s * self.load / self.C_s
+
+    @property
+    def critical_slip(self) -> float:
+        """S*_C = S*_aC/(1 + S*_aC) (Eq. 36); full sliding there only for a law without
+        pressure dependence."""
+        s = self.critical_adhesional_slip
+        return s / (1.0 + s)
 
     def _pressures(self, name: str, value: ArrayLike) -> NDArray[np.float64]:
         p = as_float_array(name, value, ndim=(1,))
