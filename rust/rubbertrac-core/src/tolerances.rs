@@ -302,3 +302,75 @@ pub const SHIFT_TABLE_MAX_ABS_LOG_AT: f64 = 1e4;
 /// 20–40 decades; a wider table (a unit slip, a stray point) would make a least-squares
 /// problem of thousands of columns that takes minutes, so it is refused.
 pub const PRONY_FIT_MAX_DECADES: f64 = 80.0;
+/// Slips per rayon task of the tire kernels ([`crate::tire`]): ~50 ns each, so a task is
+/// ~0.2 ms, far above rayon's scheduling cost.
+pub const TIRE_PAR_CHUNK: usize = 4096;
+
+/// Step cap of Newton's iteration for the brush breakaway point ([`crate::tire::brush`]). The
+/// iteration descends monotonically and converges quadratically once c₁ + c₂eᵘ is dominated by
+/// neither term alone; where c₂eᵘ ≫ c₁ and the root lies far below, each step lowers u by about
+/// 1 (Φ ≈ c₂(eᵘ − e^u*)), at most ln(c₂/(2c₁)) ≤ 710 steps for any n of f64 in (0, 1) — the
+/// extreme n ≲ 1e-6 or ≳ 1 − 1e-6, beyond the start tables. In practice 1 step.
+pub const BRUSH_ROOT_MAX_ITER: usize = 1000;
+
+/// Newton's iteration for the breakaway point stops after a step |Δu| ≤ this (u = ln α), or
+/// ≤ 4ε|u| where u's own rounding is larger (|u| > 1e7: α underflows): the error after a step
+/// is at most Δu² (Φ''/(2Φ') ≤ 1 on u ≤ −ln 2), i.e. ≤ 1e-16, rounding.
+pub const BRUSH_ROOT_UTOL: f64 = 1e-8;
+
+/// The start of Newton's iteration for the breakaway point is tabulated (cubic Hermite in
+/// ln r_a, [`crate::tire::brush::BreakawaySolver`]) wherever the asymptote u₀ = K/c₁ would be
+/// off by more than this in u; elsewhere the asymptote is the start.
+pub const BRUSH_TABLE_ASYMPTOTE_TOL: f64 = 1e-8;
+
+/// Node spacing of the breakaway start table, in ln r_a, times c₁ (n on the α_a side, 1 − n on
+/// the α_s side: u's k-th derivative scales like c₁^(−k)): the cubic Hermite error
+/// h⁴ max|u⁗|/384 is then ≈ 3e-9, so one Newton step reaches rounding.
+pub const BRUSH_TABLE_STEP: f64 = 1.0 / 32.0;
+
+/// Cap on the nodes of each breakaway start table: the α_a side spans ≈ ln 2 + 20n in ln r_a
+/// at spacing n/32, i.e. ≈ 22/n nodes (2200 at n = 0.01); below n ≈ 0.005 (or above
+/// 1 − n ≈ 0.005 on the α_s side) the spacing grows instead, and Newton takes a step or two
+/// more there. 4096 nodes of 16 bytes stay in the L2 cache; building them takes ~0.5 ms.
+pub const BRUSH_TABLE_MAX_NODES: usize = 4096;
+
+/// Terms of each Chebyshev expansion of x^(−a) B(x; a, a) ([`crate::tire::beta`]): on the
+/// worst piece [3/8, 1/2] the series converges like 17.9^(−k), 16 terms reach 1e-20.
+pub const BETA_CHEBYSHEV_TERMS: usize = 16;
+
+/// Pieces of [0, 1/2] with their own Chebyshev expansion of x^(−a) B(x; a, a): 4 pieces need 16
+/// terms where one piece needs 26 (and Clenshaw's rounding grows with the terms).
+pub const BETA_CHEBYSHEV_PIECES: usize = 4;
+
+/// Cap on the terms of the power series of B(x; a, a) that builds the expansion (x ≤ 1/2:
+/// terms fall like 2^(−k); ~60 reach rounding).
+pub const BETA_SERIES_TERMS: usize = 400;
+
+/// Scan points of the first-crossing search of the general brush breakaway point
+/// ([`crate::tire::general`]), uniform in t = ln(x/(1 − x)) on ±[`GENERAL_SCAN_LOGIT`]: cells of
+/// Δt = 0.125, i.e. Δx/x ≈ 0.125 near the ends and Δx ≈ 0.03 in the middle.
+pub const GENERAL_SCAN_POINTS: usize = 641;
+
+/// Half-width of the scan in t = ln(x/(1 − x)): x from 4e-18 to 1 − 4e-18.
+pub const GENERAL_SCAN_LOGIT: f64 = 40.0;
+
+/// The Illinois refinement of the general breakaway point stops when its bracket in t is this
+/// relative width.
+pub const GENERAL_ROOT_TTOL: f64 = 1e-15;
+
+/// Step cap of the Illinois refinement (it converges superlinearly; ~10 steps in practice).
+pub const GENERAL_ROOT_MAX_ITER: usize = 200;
+
+/// Below the scan the breakaway point is bisected in ln x down to this; a static limit still
+/// below the stick stress there means full sliding (α_a = 0).
+pub const GENERAL_MIN_LN_X: f64 = -700.0;
+
+/// Step of the tanh–sinh quadrature of the sliding force of the general brush model.
+pub const GENERAL_DE_STEP: f64 = 1.0 / 32.0;
+
+/// Range |τ| ≤ this of the tanh–sinh quadrature: the end nodes are 2e-23 from the ends of the
+/// sliding zone, where a (1 − x)^(1−n) integrand has no weight left.
+pub const GENERAL_DE_TMAX: f64 = 3.5;
+
+/// A tabulated law covers the patch when its last pressure is at least p_m (1 − this).
+pub const GENERAL_PM_COVER_RTOL: f64 = 1e-9;

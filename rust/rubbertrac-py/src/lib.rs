@@ -11,6 +11,7 @@ mod errors;
 mod material;
 mod material_fit;
 mod surface;
+mod tire;
 
 /// Sets the number of worker threads of every kernel; 0 restores the default.
 #[pyfunction]
@@ -32,5 +33,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     surface::register(m)?;
     material::register(m)?;
     material_fit::register(m)?;
+    tire::register(m)?;
     Ok(())
 }
