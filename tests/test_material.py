@@ -701,3 +701,21 @@ def test_curves_are_immutable_and_laws_pickle() -> None:
         np.testing.assert_array_equal(back.log_at([0.0, 0.5]), law.log_at([0.0, 0.5]))
     fitted = rt.WLF.fit([40.0, 50.0, 60.0, 70.0], [0.0, -1.2, -2.2, -3.0], t_ref=40.0)
     assert pickle.loads(pickle.dumps(fitted)).fitted is not None
+
+
+def test_a_curve_gives_back_its_terms_or_its_table() -> None:
+    c = rt.representative_compound()
+    terms = c.terms
+    assert terms is not None and c.table is None
+    g_inf, g, tau = terms
+    w = np.logspace(-3, 12, 40)
+    ref = prony_numpy(g_inf, g, tau, w)
+    np.testing.assert_allclose(c.storage(w, 20.0), ref[0], rtol=1e-13)
+    f = np.logspace(-2, 3, 20)
+    t = rt.MasterCurve.from_table(
+        f, 3e6 * (1 + f**0.3), 3e5 * (1 + f**0.2), t_ref=0.0, modulus="tensile"
+    )
+    tab = t.table
+    assert tab is not None and t.terms is None
+    np.testing.assert_allclose(tab[0], 2 * np.pi * f)
+    np.testing.assert_allclose(tab[1], 1e6 * (1 + f**0.3))  # E/3

@@ -106,7 +106,8 @@ class MasterCurve:
     shift : WLF, Arrhenius, ShiftTable or None
         The shift function; None: the curve is known at T = t_ref only.
     kind : str
-        ``"table"`` or ``"prony"``.
+        ``"table"`` or ``"prony"``; :attr:`terms` gives a Prony curve's (G∞, g_i, τ_i) and
+        :attr:`table` a tabulated curve's (ω, G′, G″).
     extrapolate : bool
         Whether a table curve continues beyond its measured range (always True for a Prony
         series, which is defined at every ω).
@@ -190,6 +191,25 @@ class MasterCurve:
             shift_factors=self.shift_factors,
         )
         return out
+
+    @property
+    def terms(self) -> tuple[float, NDArray[np.float64], NDArray[np.float64]] | None:
+        """(G∞ in Pa, g_i in Pa, τ_i in s) of a Prony-series curve at T_ref; None for a table
+        (read-only copies)."""
+        base, args = self._recipe[0]
+        if base != "prony":
+            return None
+        return float(args[0]), np.array(args[1]), np.array(args[2])
+
+    @property
+    def table(self) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None:
+        """(ω in rad/s, G′ in Pa, G″ in Pa) of a tabulated curve at T_ref, as interpolated
+        (shear; for :meth:`from_isotherms` the merged, shifted points); None for a Prony
+        series (copies)."""
+        base, args = self._recipe[0]
+        if base != "table":
+            return None
+        return np.array(args[0]), np.array(args[1]), np.array(args[2])
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError(
