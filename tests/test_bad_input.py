@@ -1027,6 +1027,193 @@ case(
 )
 
 
+# gw, HeightDistribution, FrictionModel, tread_deformation_friction ----------------------------
+_G = rt.HeightDistribution.gaussian()
+HD = rt.HeightDistribution
+for _id, _n in [("nan", NAN), ("negative", -0.5), ("inf", INF), ("str", "1.5"), ("bool", True)]:
+    case("gw", f"n-{_id}", functools.partial(rt.gw, _n, 0.5, _G), P, r"\bn\b")
+for _id, _t in [("nan", NAN), ("inf", [0.0, INF]), ("str", "a"), ("complex", 1j)]:
+    case("gw", f"t-{_id}", functools.partial(rt.gw, 1.5, _t, _G), D, r"\bt\b")
+case("gw", "distribution-none", lambda: rt.gw(1.5, 0.5, None), P, "distribution")
+case("gw", "distribution-track", lambda: rt.gw(1.5, 0.5, rt.Track(2.3, 1e-3, 4e-3)), P)
+case("HeightDistribution", "direct", lambda: HD(), TypeError, "gaussian")
+case("HeightDistribution.gaussian", "extra-arg", lambda: HD.gaussian(1), TypeError)
+for _id, _s in [("empty", []), ("nan", [0.0, NAN, 1.0]), ("inf", [0.0, INF]), ("str", ["a"])]:
+    case("HeightDistribution.empirical", _id, functools.partial(HD.empirical, _s), D, "samples")
+case("HeightDistribution.empirical", "constant", lambda: HD.empirical([2.0, 2.0, 2.0]), I)
+case("HeightDistribution.empirical", "one-sample", lambda: HD.empirical([2.0]), I, "samples")
+case(
+    "HeightDistribution.empirical",
+    "normalize-str",
+    lambda: HD.empirical([1.0, 2.0], normalize="yes"),
+    P,
+    "normalize",
+)
+_E, _C = [0.0, 1.0, 2.0], [1.0, 2.0]
+case("HeightDistribution.histogram", "edges-short", lambda: HD.histogram([0.0, 1.0], _C), D)
+case("HeightDistribution.histogram", "edges-equal", lambda: HD.histogram([0, 1, 1], _C), D, "edge")
+case("HeightDistribution.histogram", "edges-nan", lambda: HD.histogram([0, NAN, 2], _C), D)
+case("HeightDistribution.histogram", "counts-negative", lambda: HD.histogram(_E, [1, -1]), D)
+case("HeightDistribution.histogram", "counts-zero", lambda: HD.histogram(_E, [0, 0]), D, "counts")
+case("HeightDistribution.histogram", "counts-empty", lambda: HD.histogram([0.0], []), D)
+case("HeightDistribution.from_track", "not-a-track", lambda: HD.from_track(3.0), P, "track")
+for _id, _a in [("scale-zero", (0.0, 0.0)), ("scale-nan", (NAN, 0.0)), ("shift-inf", (1.0, INF))]:
+    case("HeightDistribution.affine", _id, functools.partial(_G.affine, *_a), P)
+
+_TAU = np.logspace(-9, -2, 8)
+_SBR = rt.MasterCurve.from_prony(
+    1e6, 4e6 * _TAU**-0.2 / np.sum(_TAU**-0.2), _TAU, t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0)
+)
+_TR = rt.Track(2.35, 1.18e-3, 4.2e-3)
+FM = rt.FrictionModel
+_FM = FM(_TR, _SBR, tau_s=1e6)
+case("FrictionModel", "track-none", lambda: FM(None, _SBR, tau_s=1e6), P, "track")
+case("FrictionModel", "track-descriptors", lambda: FM(_TR.descriptors, _SBR, tau_s=1e6), P)
+case("FrictionModel", "material-none", lambda: FM(_TR, None, tau_s=1e6), P, "material")
+case("FrictionModel", "tau_s-missing", lambda: FM(_TR, _SBR), TypeError, "tau_s")
+case("FrictionModel", "tau_s-negative", lambda: FM(_TR, _SBR, tau_s=-1.0), P, "tau_s")
+case("FrictionModel", "tau_s-nan", lambda: FM(_TR, _SBR, tau_s=NAN), P, "tau_s")
+case("FrictionModel", "tau_s-str", lambda: FM(_TR, _SBR, tau_s="1e6"), P, "tau_s")
+case(
+    "FrictionModel",
+    "tau_s-table-decreasing",
+    lambda: FM(_TR, _SBR, tau_s=([1.0, 0.1], [1e6, 2e6])),
+    D,
+    "tau_s",
+)
+case(
+    "FrictionModel",
+    "tau_s-table-lengths",
+    lambda: FM(_TR, _SBR, tau_s=([0.1, 1.0], [1e6])),
+    D,
+    "tau_s",
+)
+case("FrictionModel", "tau_s-table-zero", lambda: FM(_TR, _SBR, tau_s=([0.1, 1.0], [0, 1])), D)
+case("FrictionModel", "b-zero", lambda: FM(_TR, _SBR, tau_s=1e6, b=0.0), P, r"\bb\b")
+case("FrictionModel", "b-nan", lambda: FM(_TR, _SBR, tau_s=1e6, b=NAN), P, r"\bb\b")
+for _id, _h in [("unknown", "tau"), ("zero", 0.0), ("nan", NAN)]:
+    case(
+        "FrictionModel",
+        f"hysteresis_prefactor-{_id}",
+        functools.partial(FM, _TR, _SBR, tau_s=1e6, hysteresis_prefactor=_h),
+        P,
+        "hysteresis_prefactor",
+    )
+_ev = _FM.evaluate
+for _id, _args, _name in [
+    ("pressure-zero", (0.0, 1.0, 20.0), "pressure"),
+    ("pressure-negative", ([3e5, -1.0], 1.0, 20.0), "pressure"),
+    ("pressure-nan", (NAN, 1.0, 20.0), "pressure"),
+    ("pressure-inf", (INF, 1.0, 20.0), "pressure"),
+    ("velocity-zero", (3e5, 0.0, 20.0), "velocity"),
+    ("velocity-negative", (3e5, [-1.0, 1.0], 20.0), "velocity"),
+    ("velocity-nan", (3e5, NAN, 20.0), "velocity"),
+    ("temperature-nan", (3e5, 1.0, NAN), "temperature"),
+    ("temperature-below-wlf-singularity", (3e5, 1.0, -90.0), "temperature"),
+    ("pressure-str", ("x", 1.0, 20.0), "pressure"),
+    ("shapes", (np.ones(3) * 3e5, np.ones(2), 20.0), "broadcast"),
+]:
+    case("FrictionModel.evaluate", _id, functools.partial(_ev, *_args), D, _name)
+_MT_NOEXT = rt.MasterCurve.from_table(
+    np.logspace(0, 3, 8), np.full(8, 3e6), np.full(8, 5e5), t_ref=20.0
+)
+case(
+    "FrictionModel.evaluate",
+    "table-material-window-outside",
+    lambda: FM(_TR, _MT_NOEXT, tau_s=1e6).evaluate(3e5, 1.0, 20.0),
+    D,
+    "extrapolate",
+)
+case(
+    "FrictionModel.evaluate",
+    "temperature-without-shift",
+    lambda: FM(_TR, _MT_NOEXT, tau_s=1e6).evaluate(3e5, 1e-3, 30.0),
+    D,
+    "T = 30|temperature",
+)
+case(
+    "FrictionModel.evaluate",
+    "velocity-outside-tau-table",
+    lambda: FM(_TR, _SBR, tau_s=([0.1, 1.0], [1e6, 2e6])).evaluate(3e5, 5.0, 20.0),
+    D,
+    "velocity",
+)
+case(
+    "FrictionModel.evaluate",
+    "tau-callable-negative",
+    lambda: FM(_TR, _SBR, tau_s=lambda v: -v).evaluate(3e5, 1.0, 20.0),
+    D,
+    "tau_s",
+)
+case(
+    "FrictionModel.evaluate",
+    "tau-callable-nan",
+    lambda: FM(_TR, _SBR, tau_s=lambda v: v * NAN).evaluate(3e5, 1.0, 20.0),
+    D,
+    "tau_s",
+)
+case(
+    "FrictionModel.evaluate",
+    "tau-callable-raises",
+    lambda: FM(_TR, _SBR, tau_s=lambda v: 1 / 0).evaluate(3e5, 1.0, 20.0),
+    D,
+    "tau_s",
+)
+case(
+    "FrictionModel.load_exponent",
+    "two-pressures",
+    lambda: _FM.load_exponent([1e5, 2e5], 1.0, 20.0),
+    D,
+    "pressures",
+)
+case(
+    "FrictionModel.load_exponent",
+    "pressure-negative",
+    lambda: _FM.load_exponent([1e5, 2e5, -3e5], 1.0, 20.0),
+    D,
+    "pressure",
+)
+case(
+    "FrictionModel.load_exponent",
+    "velocity-nan",
+    lambda: _FM.load_exponent([1e5, 2e5, 3e5], NAN, 20.0),
+    P,
+    "velocity",
+)
+case(
+    "FrictionModel.footprint_regions",
+    "pressure-zero",
+    lambda: _FM.footprint_regions(20.0, pressure=0.0),
+    P,
+    "pressure",
+)
+case(
+    "FrictionModel.footprint_regions",
+    "temperature-nan",
+    lambda: _FM.footprint_regions(NAN),
+    P,
+    "temperature",
+)
+_td = rt.tread_deformation_friction
+for _id, _args, _name in [
+    ("mu_c-negative", (-1.0, 3e5, 0.01, 0.1, _SBR, 60.0, 20.0), "mu_c"),
+    ("pressure-zero", (1.0, 0.0, 0.01, 0.1, _SBR, 60.0, 20.0), "pressure"),
+    ("tread_height-nan", (1.0, 3e5, NAN, 0.1, _SBR, 60.0, 20.0), "tread_height"),
+    ("footprint_length-inf", (1.0, 3e5, 0.01, INF, _SBR, 60.0, 20.0), "footprint_length"),
+    ("omega-zero", (1.0, 3e5, 0.01, 0.1, _SBR, 0.0, 20.0), "omega"),
+    ("T-nan", (1.0, 3e5, 0.01, 0.1, _SBR, 60.0, NAN), r"\bT\b"),
+    ("shapes", (np.ones(2), np.ones(3) * 3e5, 0.01, 0.1, _SBR, 60.0, 20.0), "broadcast"),
+]:
+    case("tread_deformation_friction", _id, functools.partial(_td, *_args), D, _name)
+case(
+    "tread_deformation_friction",
+    "material-none",
+    lambda: _td(1.0, 3e5, 0.01, 0.1, None, 60.0, 20.0),
+    P,
+    "material",
+)
+
+
 @pytest.fixture(autouse=True)
 def _restore_threads():
     n = rt.get_num_threads()
@@ -1053,6 +1240,11 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "Summits",
         "MasterCurveValues",
         "EXAMPLES",
+        "READINGS",
+        "FrictionResult",
+        "LoadExponent",
+        "FootprintRegions",
+        "TreadDeformation",
         "get_num_threads",
     }
     public = {
@@ -1064,6 +1256,11 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         )
     } | {"Track.from_scan", "SelfAffine.from_descriptors", "SelfAffine.hdc", "SelfAffine.psd"}
     public |= {"MasterCurve.from_table", "MasterCurve.from_prony"}
+    public |= {
+        f"HeightDistribution.{m}"
+        for m in ("gaussian", "empirical", "histogram", "from_track", "affine")
+    }
+    public |= {f"FrictionModel.{m}" for m in ("evaluate", "load_exponent", "footprint_regions")}
     short = {"hdc": "height_difference_correlation"}
     covered = {short.get(c, c) for c in COVERED}
     assert public <= covered, f"no bad-input cases for {sorted(public - covered)}"
@@ -1437,6 +1634,7 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     "fit_broken_line.y": (lambda a: _core.fit_broken_line(_X, a, np.ones(20), True), _Y),
     "fit_broken_line.w": (lambda a: _core.fit_broken_line(_X, _Y, a, True), np.ones(20)),
     "spectrum_hdc": (lambda a: _core.spectrum_hdc(2.3, 1e-3, 4e-3, a, "eq9"), _CZ_LAG),
+    "gw": (lambda a: _core.gw(1.5, a, _G._kernel), np.linspace(-2, 2, 9)),
 }
 
 #: How an array can be wrong for a compiled function.
@@ -1563,6 +1761,10 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "tail_integral-method-unknown": lambda: _core.tail_integral(2.0, 1.0, "magic"),
     "set_num_threads-negative": lambda: _core.set_num_threads(-1),
     "set_num_threads-huge": lambda: _core.set_num_threads(2**64),
+    "gw-n-nan": lambda: _core.gw(NAN, np.zeros(2), _G._kernel),
+    "gw-n-negative": lambda: _core.gw(-1.0, np.zeros(2), _G._kernel),
+    "gw-distribution-none": lambda: _core.gw(1.5, np.zeros(2), None),
+    "readings-extra-argument": lambda: _core.readings(1),
 }
 
 

@@ -37,11 +37,20 @@ def test_py_typed_marker_ships() -> None:
 
 
 def test_every_public_name_of_the_submodules_is_exported_at_top_level() -> None:
+    import rubbertrac_rs.contact
+    import rubbertrac_rs.friction
     import rubbertrac_rs.io
     import rubbertrac_rs.material
     import rubbertrac_rs.surface
 
-    for mod in (rubbertrac_rs.io, rubbertrac_rs.material, rubbertrac_rs.surface):
+    modules = (
+        rubbertrac_rs.contact,
+        rubbertrac_rs.friction,
+        rubbertrac_rs.io,
+        rubbertrac_rs.material,
+        rubbertrac_rs.surface,
+    )
+    for mod in modules:
         missing = set(mod.__all__) - set(rubbertrac_rs.__all__)
         assert not missing, f"{mod.__name__}: {missing}"
         for name in mod.__all__:

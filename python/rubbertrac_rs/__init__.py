@@ -19,6 +19,19 @@ from rubbertrac_rs._core import (
 )
 from rubbertrac_rs._data import EXAMPLES, example_path
 from rubbertrac_rs._threads import get_num_threads, set_num_threads
+from rubbertrac_rs.contact import (
+    READINGS,
+    HeightDistribution,
+    gw,
+)
+from rubbertrac_rs.friction import (
+    FootprintRegions,
+    FrictionModel,
+    FrictionResult,
+    LoadExponent,
+    TreadDeformation,
+    tread_deformation_friction,
+)
 from rubbertrac_rs.io import (
     Scan,
     ScanFormatError,
@@ -56,14 +69,20 @@ __all__ = [
     "ConvergenceError",
     "Despiked",
     "EXAMPLES",
+    "FootprintRegions",
+    "FrictionModel",
+    "FrictionResult",
     "HeightDifferenceCorrelation",
+    "HeightDistribution",
     "HeightStatistics",
     "InsufficientDataError",
     "InvalidDataError",
     "InvalidParameterError",
+    "LoadExponent",
     "MasterCurve",
     "MasterCurveValues",
     "PowerSpectrum",
+    "READINGS",
     "RubbertracError",
     "Scan",
     "ScanFormatError",
@@ -71,6 +90,7 @@ __all__ = [
     "ShiftTable",
     "Summits",
     "Track",
+    "TreadDeformation",
     "WLF",
     "despike",
     "detrend",
@@ -78,6 +98,7 @@ __all__ = [
     "fit_self_affine",
     "fit_self_affine_psd",
     "get_num_threads",
+    "gw",
     "height_difference_correlation",
     "height_distribution",
     "load_scan",
@@ -86,4 +107,5 @@ __all__ = [
     "set_num_threads",
     "summits",
     "synthesize_profile",
+    "tread_deformation_friction",
 ]

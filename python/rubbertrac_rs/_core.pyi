@@ -144,3 +144,50 @@ class MasterCurveKernel:
         flags: bool,
     ) -> tuple[list[NDArray[np.float64]], NDArray[np.bool_] | None]: ...
     def omega_range(self) -> tuple[float, float] | None: ...
+
+# contact and friction (rubbertrac_core::contact, ::friction); MODEL.md §2–4
+class HeightDistributionKernel:
+    @staticmethod
+    def gaussian() -> HeightDistributionKernel: ...
+    @staticmethod
+    def empirical(samples: NDArray[np.float64], normalize: bool) -> HeightDistributionKernel: ...
+    @staticmethod
+    def histogram(
+        edges: NDArray[np.float64], counts: NDArray[np.float64], normalize: bool
+    ) -> HeightDistributionKernel: ...
+    def affine(self, scale: float, shift: float) -> HeightDistributionKernel: ...
+    # "gaussian" | "empirical" | "histogram"
+    def kind(self) -> str: ...
+    # (mean, std, scale, shift)
+    def moments(self) -> tuple[float, float, float, float]: ...
+
+# F_n(t) (Eq. 14) at every gap
+def gw(
+    n: float, t: NDArray[np.float64], distribution: HeightDistributionKernel
+) -> NDArray[np.float64]: ...
+
+# (name, value) of every reading of MODEL.md (rubbertrac_core::readings)
+def readings() -> list[tuple[str, float]]: ...
+
+class FrictionKernel:
+    # track = (D, xi_perp, xi_par, sigma, summit_scale, summit_shift); tau_kind "constant"
+    # ([tau]) | "table" ([v..., tau...]) | "per_point" ([]); prefactor a name or None
+    def __init__(
+        self,
+        track: tuple[float, float, float, float, float, float],
+        distribution: HeightDistributionKernel,
+        material: MasterCurveKernel,
+        tau_kind: str,
+        tau_values: NDArray[np.float64],
+        b: float,
+        prefactor: str | None,
+        prefactor_value: float,
+    ) -> None: ...
+    # every field of the chain, arrays of the common length
+    def evaluate(
+        self,
+        pressure: NDArray[np.float64],
+        velocity: NDArray[np.float64],
+        temperature: NDArray[np.float64],
+        tau_points: NDArray[np.float64] | None = None,
+    ) -> dict[str, NDArray[np.float64] | NDArray[np.bool_]]: ...

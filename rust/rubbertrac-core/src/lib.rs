@@ -10,14 +10,23 @@
 //! * [`surface`] — profiles and scans of a road track: height-difference correlation (Eq. 7),
 //!   power spectrum (Eq. 9), self-affine fits (Eqs. 8–9), height and summit distributions,
 //!   preprocessing and synthesis.
+//! * [`material`] — viscoelastic master curves G′, G″(ω, T) and shift functions.
+//! * [`contact`] — Greenwood–Williamson functions (Eq. 14), load → gap (Eq. 13), λ_min (Eq. 15),
+//!   real contact area (Eq. 17), penetration (Eq. 12).
+//! * [`friction`] — μ_hys (Eq. 11), μ_adh (Eq. 16), μ_k (Eq. 10) over friction maps.
+//! * [`readings`] — every reading MODEL.md chose for an ambiguity of the paper, in one place.
 //!
 //! All quantities are SI (metres, pascals, seconds).
 #![warn(missing_docs)]
 
+pub mod contact;
 pub mod error;
 pub mod fft;
+pub mod friction;
 pub mod material;
+pub mod numerics;
 pub mod parallel;
+pub mod readings;
 pub mod surface;
 pub mod tolerances;
 

@@ -211,3 +211,95 @@ pub const HDC_SPARSE_COUNT_FACTOR: f64 = 0.5;
 /// Above this ωτ a Maxwell term of [`crate::material`]'s Prony series is taken as (g, g/(ωτ)):
 /// (ωτ)² would overflow near 1.3e154, and 1/(1 + (ωτ)²) is below 1e-200 long before.
 pub const PRONY_LARGE_X: f64 = 1e100;
+
+/// The Gaussian GW quadrature ([`crate::contact::gw`]) integrates exp(E(w) − E*) over the range
+/// where E lies within this of its maximum E*: the neglected tails are below e^(−45) ≈ 3e-20
+/// of the peak value.
+pub const GW_GAUSS_LOG_RANGE: f64 = 45.0;
+
+/// Largest t at which the Gaussian F_1 is the closed form φ(t) − t F_0(t): beyond, t F_0 ≈ φ
+/// and the difference loses digits (measured against mpmath: 3e-11 relative at t = 30; at
+/// t = 1 the terms are in ratio 2), so the quadrature takes over.
+pub const GW_GAUSS_F1_CLOSED_MAX_T: f64 = 1.0;
+
+/// Relative tolerance of the adaptive Gauss–Kronrod quadrature of the Gaussian GW functions
+/// (the integrand is entire for half-integer n; measured against mpmath: ≤ 3e-15 relative).
+pub const GW_GAUSS_RTOL: f64 = 1e-13;
+
+/// Samples per leaf of the empirical GW multipole tree, summed directly when the gap is near.
+pub const GW_TREE_LEAF: usize = 128;
+
+/// Normalised moments kept per node of the empirical GW tree (the binomial series' length).
+pub const GW_TREE_MOMENTS: usize = 40;
+
+/// The empirical GW tree accepts a node of half-width h at distance R above the gap when
+/// h ≤ θ R with θ = min([`GW_TREE_THETA`], [`GW_TREE_THETA_N`]/n): the series then converges
+/// at least as 2^(−k), and for large n the terms cannot exceed the sum by more than
+/// ((1 + θ)/(1 − θ))^n ≤ 10³ (no cancellation).
+pub const GW_TREE_THETA: f64 = 0.5;
+/// See [`GW_TREE_THETA`].
+pub const GW_TREE_THETA_N: f64 = 3.45;
+
+/// The series of a node is cut where the bound of its remaining terms falls below this
+/// (relative to its leading term); a node whose series does not reach it within
+/// [`GW_TREE_MOMENTS`] terms is opened instead.
+pub const GW_TREE_SERIES_TOL: f64 = 1e-17;
+
+/// Nodes of the table of ln F_{3/2} that starts the load → gap inversion (Eq. 13); the table
+/// only brackets the root and guesses it, the root itself is polished on the exact F_{3/2}.
+pub const GAP_TABLE_NODES: usize = 1024;
+
+/// Range of the Gaussian gap table in t: beyond it the bracket is extended.
+pub const GAP_TABLE_GAUSS_RANGE: (f64, f64) = (-12.0, 38.0);
+
+/// The empirical and histogram gap tables start this many σ (of the shape) below the lowest
+/// sample or edge.
+pub const GAP_TABLE_BELOW: f64 = 4.0;
+
+/// The load → gap inversion (Eq. 13) stops when |ln F_{3/2}(t_s) − ln y| is at most this
+/// (relative residual of Eq. 13), or the bracket is at rounding level.
+pub const GAP_LN_TOL: f64 = 1e-14;
+
+/// Iteration cap of the load → gap inversion (safeguarded Newton, quadratic from the table's
+/// guess; measured 1–3 iterations).
+pub const GAP_MAX_ITER: usize = 200;
+
+/// λ_min is searched down to this fraction of ξ∥ (12 decades, far below any physical coupling
+/// length); without a root above it the point has no solution and is flagged.
+pub const CONTACT_LAMBDA_FLOOR_RATIO: f64 = 1e-12;
+
+/// Step in ln λ of the downward search for a bracket of Eq. 15 when the monotone-modulus
+/// bracket fails (|G*| decreasing somewhere): half a decade.
+pub const CONTACT_BRACKET_STEP: f64 = 1.151_292_546_497_022_8;
+
+/// Brent's tolerance on x = ln(λ/ξ∥) for Eq. 15 and the tolerance on its log residual
+/// (dh/dx ≥ 3D − 6, so the relative residual of Eq. 15 stays below ~1e-13).
+pub const CONTACT_XTOL: f64 = 1e-15;
+/// See [`CONTACT_XTOL`].
+pub const CONTACT_FTOL: f64 = 1e-14;
+
+/// Iteration cap of the Brent solve of Eq. 15.
+pub const CONTACT_MAX_ITER: usize = 200;
+
+/// Panels of the hysteresis integral K (Eq. 11) in u = ln(f/f_min): a quarter decade each,
+/// each integrated adaptively to [`HYSTERESIS_RTOL`].
+pub const HYSTERESIS_PANEL: f64 = 0.575_646_273_248_511_4;
+
+/// Relative tolerance of each panel of K (the integrand is positive, so the total meets it too;
+/// the issue asks 1e-8).
+pub const HYSTERESIS_RTOL: f64 = 1e-11;
+
+/// A (v, T) shared by at least this many points gets its cumulative table of K panels built
+/// once; smaller groups integrate per point.
+pub const HYSTERESIS_TABLE_MIN_POINTS: usize = 4;
+
+/// Range of t of the Gaussian GW Taylor tables ([`crate::contact::gw`]); outside it the
+/// quadrature is used (F_{3/2}(40) ≈ 1e-350: beyond, pressures far below any tire's).
+pub const GW_GAUSS_TAYLOR_RANGE: (f64, f64) = (-12.0, 40.0);
+
+/// Node spacing of the Gaussian GW Taylor tables (|s| ≤ 0.025 from a node).
+pub const GW_GAUSS_TAYLOR_STEP: f64 = 0.05;
+
+/// Taylor terms beyond the node value: the coefficients fall at least as (t h/2)^k/k!
+/// (≤ 1/20! ≈ 4e-19 at t = 40), so 20 terms are at rounding level.
+pub const GW_GAUSS_TAYLOR_TERMS: usize = 20;

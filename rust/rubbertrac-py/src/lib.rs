@@ -7,6 +7,7 @@
 use pyo3::prelude::*;
 
 mod arrays;
+mod contact;
 mod errors;
 mod material;
 mod surface;
@@ -30,5 +31,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     surface::register(m)?;
     material::register(m)?;
+    contact::register(m)?;
     Ok(())
 }

@@ -77,6 +77,13 @@ pub struct MasterCurveKernel {
     inner: MasterCurve,
 }
 
+impl MasterCurveKernel {
+    /// The core master curve, for the other bindings' kernels.
+    pub(crate) fn curve(&self) -> &MasterCurve {
+        &self.inner
+    }
+}
+
 fn curve(source: Source, t_ref: f64, shift: Option<PyRef<'_, ShiftFunction>>) -> PyResult<MasterCurveKernel> {
     let shift = shift.map(|s| s.inner.clone());
     MasterCurve::new(source, t_ref, shift).map(|inner| MasterCurveKernel { inner }).map_err(to_py)

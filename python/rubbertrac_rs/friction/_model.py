@@ -1,0 +1,458 @@
+"""Kinetic friction μ_k = μ_hys + μ_adh of a compound on a track (MODEL.md §3–4, Eqs. 10–17)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rubbertrac_rs import _core
+from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs.contact._gw import HeightDistribution
+from rubbertrac_rs.material._master import MasterCurve
+from rubbertrac_rs.surface._track import Track
+
+__all__ = [
+    "FootprintRegions",
+    "FrictionModel",
+    "FrictionResult",
+    "LoadExponent",
+]
+
+_FLOAT_FIELDS = (
+    "mu",
+    "mu_hys",
+    "mu_adh",
+    "gap",
+    "summit_gap",
+    "penetration",
+    "lambda_min",
+    "omega_min",
+    "omega_max",
+    "contact_area",
+    "hysteresis_integral",
+    "tau_s",
+)
+_BOOL_FIELDS = ("confined", "solved", "extrapolated")
+
+
+@dataclass(frozen=True, eq=False)
+class FrictionResult:
+    """Every quantity of the friction chain at broadcast (σ0, v, T) points (Eqs. 10–17).
+
+    All fields have the broadcast shape of the inputs (NumPy scalars for scalar inputs).
+
+    Attributes
+    ----------
+    mu : ndarray
+        μ_k = μ_hys + μ_adh (Eq. 10).
+    mu_hys : ndarray
+        Hysteresis friction (Eq. 11 as MODEL.md §4 reduces it): c_H <δ> K/(σ0 ξ∥²).
+    mu_adh : ndarray
+        Adhesion friction (Eq. 16): (τ_s/σ0)(A_c/A_0).
+    gap : ndarray
+        Normalised gap t = d/σ of the height distribution (t = s t_s + z_0/σ).
+    summit_gap : ndarray
+        t_s of the summit distribution in its own normalisation, from Eq. 13.
+    penetration : ndarray
+        <δ> = b σ F_1(t) in metres (Eq. 12).
+    lambda_min : ndarray
+        Minimum coupling length λ_min in metres (Eq. 15); ξ∥ where ``confined``.
+    omega_min, omega_max : ndarray
+        The excitation window 2π v/ξ∥ and 2π v/λ_min in rad/s.
+    contact_area : ndarray
+        A_c/A_0 (Eq. 17).
+    hysteresis_integral : ndarray
+        K = ∫ f S(f) G″(2π v f) df over [1/ξ∥, 1/λ_min] in Pa·m (Eq. 11).
+    tau_s : ndarray
+        The shear strength τ_s used, Pa.
+    confined : ndarray of bool
+        Eq. 15 has no root below ξ∥: the contact is confined to the largest scale; λ_min = ξ∥,
+        the excitation window is empty (μ_hys = 0) and A_c/A_0 is Eq. 17 at λ_min = ξ∥.
+    solved : ndarray of bool
+        False where the chain has no solution (no root of Eq. 15 down to 10⁻¹² ξ∥, or no
+        height of φ above the gap: F_0(t) = 0); there λ_min, ω_max, A_c/A_0 and μ are NaN.
+    extrapolated : ndarray of bool
+        A modulus was taken beyond a tabulated master curve built with ``extrapolate=True``.
+    """
+
+    mu: Any
+    mu_hys: Any
+    mu_adh: Any
+    gap: Any
+    summit_gap: Any
+    penetration: Any
+    lambda_min: Any
+    omega_min: Any
+    omega_max: Any
+    contact_area: Any
+    hysteresis_integral: Any
+    tau_s: Any
+    confined: Any
+    solved: Any
+    extrapolated: Any
+
+    @property
+    def excitation_decades(self) -> Any:
+        """log10(ω_max/ω_min) = log10(ξ∥/λ_min): the width of the excitation window."""
+        return np.log10(self.omega_max / self.omega_min)
+
+
+@dataclass(frozen=True, eq=False)
+class LoadExponent:
+    """μ_k(σ0) ≈ μ_0 (σ0/p_m)^(−n) fitted over a pressure range (MODEL.md §4, Sect. 4).
+
+    Attributes
+    ----------
+    mu_0 : float
+        μ at σ0 = p_m.
+    n : float
+        Load exponent (> 0 when μ falls with pressure).
+    reference_pressure : float
+        p_m in Pa.
+    mu_0_stderr, n_stderr : float
+        Standard errors of the least-squares fit of ln μ over ln(σ0/p_m).
+    pressures, mu : ndarray
+        The pressures (Pa) and the μ_k the fit used.
+    rms_log_residual : float
+        rms of ln μ − ln(μ_0 (σ0/p_m)^(−n)): how well a power law describes μ_k(σ0).
+    """
+
+    mu_0: float
+    n: float
+    reference_pressure: float
+    mu_0_stderr: float
+    n_stderr: float
+    pressures: NDArray[np.float64]
+    mu: NDArray[np.float64]
+    rms_log_residual: float
+
+
+@dataclass(frozen=True, eq=False)
+class FootprintRegions:
+    """The deformation and sliding regions of a tire footprint (Sect. 3, Fig. 6).
+
+    Attributes
+    ----------
+    deformation, sliding : FrictionResult
+        The chain at the deformation-region (default 0.01 m/s) and sliding-region (1 m/s)
+        velocities, same pressure and temperature.
+    deformation_decades, sliding_decades : float
+        Width of each excitation window, log10(ω_max/ω_min) (paper: about 5 and 4 at 0.3 MPa).
+    hysteresis_ratio : float
+        μ_hys(sliding)/μ_hys(deformation) (paper: about 3).
+    """
+
+    deformation: FrictionResult
+    sliding: FrictionResult
+    deformation_decades: float
+    sliding_decades: float
+    hysteresis_ratio: float
+
+
+def _as_track(track: Any) -> Track:
+    if not isinstance(track, Track):
+        raise InvalidParameterError(f"track must be a Track, got {type(track).__name__}")
+    for name in ("D", "xi_perp", "xi_par", "sigma"):
+        v = getattr(track, name, None)
+        if not isinstance(v, float) or not math.isfinite(v):
+            raise InvalidParameterError(
+                f"track.{name} must be a finite number (a track without descriptors?), got {v!r}"
+            )
+    return track
+
+
+class FrictionModel:
+    r"""μ_hys, μ_adh and μ_k of a compound on a track over load, speed and temperature.
+
+    The chain of MODEL.md §3–4 (Heinrich & Klüppel 2008, Eqs. 10–17), per point
+    (σ0, v, T):
+
+    1. ω_min = 2π v/ξ∥; Eq. 13, σ0 = 0.53 (ξ⊥/ξ∥) |G*(ω_min)| σ_s^(3/2) F^s_{3/2}(t_s), solved
+       for the summit gap t_s by monotone root finding; t = s t_s + z_0/σ;
+    2. <δ> = b σ F_1(t) (Eq. 12);
+    3. λ_min from Eq. 15 by bracketed root finding in ln λ on (10⁻¹² ξ∥, ξ∥]; no root below
+       ξ∥ → ``confined``;
+    4. A_c/A_0 from Eq. 17;
+    5. μ_hys = c_H <δ> K/(σ0 ξ∥²), K = ∫_{1/ξ∥}^{1/λ_min} f S(f) G″(2π v f, T) df with the
+       Eq. 9 spectrum S(f) = k (f/f_min)^(2D−7), k = (3 − D) ξ⊥² ξ∥, by adaptive quadrature in
+       ln f to 1e-11 relative;
+    6. μ_adh = (τ_s/σ0)(A_c/A_0) (Eq. 16), μ_k = μ_hys + μ_adh (Eq. 10).
+
+    **Readings** (MODEL.md; all in ``rubbertrac_rs.READINGS`` /
+    ``rust/rubbertrac-core/src/readings.rs``): σ_s = s σ/ξ⊥; φ_s is the affine image of φ
+    (t = s t_s + z_0/σ); Eq. 15's lost symbol is π (0.09π); Eq. 17's two lost symbols are π
+    and cancel (808); S(ω) in Eq. 11 is the spectrum of the height normalised by ξ∥, so the
+    prefactor c_H is a choice: ``"pi"`` (c_H = π, default) or ``"printed"`` (1/(4π), the
+    printed 1/(2(2π)²) with S(ω) = S(f)/(2π v ξ∥²)), or a number.
+
+    Parameters
+    ----------
+    track : Track
+        D, ξ⊥, ξ∥, σ, φ (its height samples, or Gaussian), s and z_0.
+    material : MasterCurve
+        The compound: |G*| and G″ at (ω, T) (shear, Pa).
+    tau_s : float, (velocities, values) or callable
+        Interfacial shear strength τ_s in Pa (≥ 0): a constant; a table (velocities in m/s,
+        > 0, strictly increasing; values > 0; interpolated by PCHIP in log–log and refused
+        outside); or a callable of the velocity array (m/s) returning τ_s per velocity,
+        sampled in Python at the distinct velocities of each call.
+    b : float
+        Penetration factor of Eq. 12, > 0 (a calibration constant).
+    hysteresis_prefactor : {"pi", "printed"} or float
+        c_H, by name or by value (> 0).
+
+    Examples
+    --------
+    >>> import numpy as np, rubbertrac_rs as rt
+    >>> tau = np.logspace(-9, -2, 15)
+    >>> g = 3e6 * tau ** -0.25 / np.sum(tau ** -0.25) * 15
+    >>> sbr = rt.MasterCurve.from_prony(1e6, g, tau, t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0))
+    >>> model = rt.FrictionModel(rt.Track(2.35, 1.18e-3, 4.2e-3), sbr, tau_s=1e6)
+    >>> r = model.evaluate(3e5, [0.01, 1.0], 20.0)
+    >>> bool(np.all(r.mu > 0)), r.mu.shape
+    (True, (2,))
+    """
+
+    track: Track
+    material: MasterCurve
+    tau_s: Any
+    b: float
+    hysteresis_prefactor: str | float
+    distribution: HeightDistribution
+    _kernel: _core.FrictionKernel
+    _tau_callable: Callable[[NDArray[np.float64]], Any] | None
+
+    def __init__(
+        self,
+        track: Track,
+        material: MasterCurve,
+        *,
+        tau_s: Any,
+        b: float = 1.0,
+        hysteresis_prefactor: str | float = "pi",
+    ) -> None:
+        tr = _as_track(track)
+        if not isinstance(material, MasterCurve):
+            raise InvalidParameterError(
+                f"material must be a MasterCurve, got {type(material).__name__}"
+            )
+        bb = positive("b", b)
+        name: str | None
+        if isinstance(hysteresis_prefactor, str):
+            name, value = hysteresis_prefactor, 0.0
+        else:
+            name, value = None, positive("hysteresis_prefactor", hysteresis_prefactor)
+        self._tau_callable = None
+        if callable(tau_s):
+            kind, values = "per_point", np.empty(0)
+            self._tau_callable = tau_s
+        elif isinstance(tau_s, tuple | list) and len(tau_s) == 2:
+            v = as_float_array("tau_s velocities", tau_s[0], ndim=(1,))
+            t = as_float_array("tau_s values", tau_s[1], ndim=(1,))
+            if v.size != t.size:
+                raise InvalidDataError(
+                    f"tau_s: {v.size} velocities but {t.size} values in the table"
+                )
+            kind, values = "table", np.concatenate([v, t])
+        else:
+            tv = finite("tau_s", tau_s)
+            if tv < 0:
+                raise InvalidParameterError(f"tau_s must be >= 0 (Pa), got {tv}")
+            kind, values = "constant", np.array([tv])
+        dist = HeightDistribution.from_track(tr)
+        params = (
+            tr.D,
+            tr.xi_perp,
+            tr.xi_par,
+            tr.sigma,
+            tr.summit_scale,
+            tr.summit_shift,
+        )
+        self._kernel = _core.FrictionKernel(
+            params, dist._kernel, material._kernel, kind, values, bb, name, value
+        )
+        self.track, self.material, self.tau_s, self.b = tr, material, tau_s, bb
+        self.hysteresis_prefactor = hysteresis_prefactor if name is None else name
+        self.distribution = dist
+
+    def evaluate(self, pressure: ArrayLike, velocity: ArrayLike, temperature: ArrayLike) -> Any:
+        """The friction chain at broadcast points (NumPy broadcasting rules).
+
+        Parameters
+        ----------
+        pressure : array_like
+            Nominal pressure σ0 in Pa, finite and > 0.
+        velocity : array_like
+            Sliding velocity v in m/s, finite and > 0.
+        temperature : array_like
+            Temperature T in °C, inside the material's shift domain.
+
+        Returns
+        -------
+        FrictionResult
+            Every field with the broadcast shape.
+
+        Raises
+        ------
+        InvalidDataError
+            Non-positive or non-finite pressure or velocity, a temperature outside the
+            material's domain, shapes that do not broadcast, a velocity outside a τ_s table, a
+            callable τ_s returning negative or non-finite values, an excitation window reaching
+            outside a tabulated master curve built without ``extrapolate=True``.
+        """
+        named = (("pressure", pressure), ("velocity", velocity), ("temperature", temperature))
+        arrays = [as_float_array(n, a, allow_empty=True).reshape(np.shape(a)) for n, a in named]
+        try:
+            shape = np.broadcast_shapes(*(a.shape for a in arrays))
+        except ValueError:
+            raise InvalidDataError(
+                "pressure, velocity and temperature of shapes "
+                f"{', '.join(str(a.shape) for a in arrays)} do not broadcast together"
+            ) from None
+        size = math.prod(shape)
+        if size == 0:
+            empty = {f: np.empty(shape) for f in _FLOAT_FIELDS}
+            empty |= {f: np.zeros(shape, bool) for f in _BOOL_FIELDS}
+            return FrictionResult(**empty)
+        flat = [
+            a.reshape(1)
+            if a.size == 1
+            else np.ascontiguousarray(np.broadcast_to(a, shape)).reshape(-1)
+            for a in arrays
+        ]
+        tau_points = None
+        if self._tau_callable is not None:
+            tau_points = self._sample_tau(flat[1])
+        out = self._kernel.evaluate(flat[0], flat[1], flat[2], tau_points)
+        fields = {k: np.asarray(v).reshape(shape)[()] for k, v in out.items()}
+        return FrictionResult(**fields)
+
+    def _sample_tau(self, v: NDArray[np.float64]) -> NDArray[np.float64]:
+        assert self._tau_callable is not None
+        bad = ~(np.isfinite(v) & (v > 0))
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise InvalidDataError(f"velocity: value {v[i]} at index {i}; must be finite and > 0")
+        unique, inverse = np.unique(v, return_inverse=True)
+        try:
+            vals = np.asarray(self._tau_callable(unique), dtype=float)
+        except Exception as e:  # noqa: BLE001 - reported with the callable's own message
+            raise InvalidDataError(f"tau_s: the callable failed on the velocities: {e}") from e
+        if vals.shape == ():
+            vals = np.full(unique.shape, float(vals))
+        if vals.shape != unique.shape:
+            raise InvalidDataError(
+                f"tau_s: the callable returned shape {vals.shape} for {unique.size} velocities"
+            )
+        if not np.all(np.isfinite(vals) & (vals >= 0)):
+            i = int(np.argmax(~(np.isfinite(vals) & (vals >= 0))))
+            raise InvalidDataError(
+                f"tau_s: the callable returned {vals[i]} at v = {unique[i]} m/s; "
+                "τ_s must be finite and >= 0 (Pa)"
+            )
+        return np.ascontiguousarray(vals[inverse])
+
+    def load_exponent(
+        self,
+        pressures: ArrayLike,
+        velocity: float,
+        temperature: float,
+        *,
+        reference_pressure: float | None = None,
+    ) -> LoadExponent:
+        """Fit μ_k(σ0) = μ_0 (σ0/p_m)^(−n) over ``pressures`` (MODEL.md §4, for Sect. 4).
+
+        A least-squares line of ln μ_k over ln(σ0/p_m) at one velocity and temperature.
+
+        Parameters
+        ----------
+        pressures : array_like, shape (m,)
+            At least 3 distinct pressures in Pa (> 0).
+        velocity : float
+            Sliding velocity, m/s.
+        temperature : float
+            °C.
+        reference_pressure : float, optional
+            p_m in Pa (the brush model's peak pressure); default the largest pressure.
+
+        Returns
+        -------
+        LoadExponent
+
+        Raises
+        ------
+        InvalidDataError
+            Fewer than 3 distinct pressures, or pressures ≤ 0 / non-finite; points without a
+            solution.
+        """
+        p = as_float_array("pressures", pressures, ndim=(1,))
+        if np.unique(p).size < 3:
+            raise InvalidDataError(f"pressures: need at least 3 distinct pressures, got {p}")
+        v = positive("velocity", velocity)
+        t = finite("temperature", temperature)
+        r = self.evaluate(p, v, t)
+        if not np.all(r.solved):
+            raise InvalidDataError("pressures: the chain has no solution at some pressures")
+        pm = (
+            float(np.max(p))
+            if reference_pressure is None
+            else positive("reference_pressure", reference_pressure)
+        )
+        x = np.log(p / pm)
+        y = np.log(r.mu)
+        a = np.column_stack([np.ones_like(x), -x])
+        coef, *_ = np.linalg.lstsq(a, y, rcond=None)
+        resid = y - a @ coef
+        dof = max(p.size - 2, 1)
+        s2 = float(resid @ resid) / dof
+        cov = s2 * np.linalg.inv(a.T @ a)
+        mu0 = float(np.exp(coef[0]))
+        return LoadExponent(
+            mu_0=mu0,
+            n=float(coef[1]),
+            reference_pressure=pm,
+            mu_0_stderr=mu0 * math.sqrt(max(cov[0, 0], 0.0)),
+            n_stderr=math.sqrt(max(cov[1, 1], 0.0)),
+            pressures=p,
+            mu=np.asarray(r.mu),
+            rms_log_residual=float(np.sqrt(np.mean(resid**2))),
+        )
+
+    def footprint_regions(
+        self,
+        temperature: float,
+        *,
+        pressure: float = 3e5,
+        deformation_velocity: float = 0.01,
+        sliding_velocity: float = 1.0,
+    ) -> FootprintRegions:
+        """The deformation and sliding regions of a tire footprint (Sect. 3, Fig. 6).
+
+        The same compound and track at the deformation-region velocity (~0.01 m/s) and the
+        sliding-region velocity (~1 m/s), with the excitation windows [ω_min, ω_max] of each.
+        """
+        p = positive("pressure", pressure)
+        vd = positive("deformation_velocity", deformation_velocity)
+        vs = positive("sliding_velocity", sliding_velocity)
+        t = finite("temperature", temperature)
+        d = self.evaluate(p, vd, t)
+        s = self.evaluate(p, vs, t)
+        return FootprintRegions(
+            deformation=d,
+            sliding=s,
+            deformation_decades=float(d.excitation_decades),
+            sliding_decades=float(s.excitation_decades),
+            hysteresis_ratio=float(s.mu_hys / d.mu_hys),
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"FrictionModel({self.track!r}, {self.material!r}, tau_s={self.tau_s!r}, b={self.b}, "
+            f"hysteresis_prefactor={self.hysteresis_prefactor!r})"
+        )

@@ -1,0 +1,302 @@
+//! The kinetic friction coefficient μ_k = μ_hys + μ_adh (Eq. 10) over friction maps.
+//!
+//! [`FrictionModel::evaluate`] takes pressure σ0 (Pa), sliding velocity v (m/s) and
+//! temperature T (°C), each of the common length n or of length 1, and returns every
+//! intermediate of the chain per point ([`FrictionMap`]). The work is done in four parallel
+//! passes:
+//!
+//! 1. the distinct (v, T) pairs: the shift log10 a_T(T) (checked: a temperature outside the
+//!    material's domain is refused before any other work), ω_min, |G*(ω_min)| and τ_s(v);
+//! 2. the points: gap (Eq. 13), λ_min (Eq. 15), A_c/A_0 (Eq. 17), <δ> (Eq. 12);
+//! 3. the (v, T) pairs shared by at least [`HYSTERESIS_TABLE_MIN_POINTS`] points: the
+//!    cumulative panel integrals of K up to their largest ln(ξ∥/λ_min);
+//! 4. the points: K from the table plus the last partial panel, μ_hys, μ_adh, μ_k.
+
+use rayon::prelude::*;
+
+use crate::contact::coupling::{solve_point, Coupling, Excitation, TrackParams};
+use crate::contact::{GapSolver, HeightDistribution};
+use crate::error::{Error, Result};
+use crate::friction::adhesion::{mu_adh, ShearStrength};
+use crate::friction::hysteresis::{mu_hys, Integrand};
+use crate::material::{MasterCurve, Source};
+use crate::readings::HysteresisPrefactor;
+use crate::tolerances::HYSTERESIS_TABLE_MIN_POINTS;
+
+/// A compound on a track, ready to evaluate friction maps.
+#[derive(Debug, Clone)]
+pub struct FrictionModel {
+    track: TrackParams,
+    gap: GapSolver,
+    curve: MasterCurve,
+    tau: ShearStrength,
+    b: f64,
+    prefactor: HysteresisPrefactor,
+}
+
+/// Every field of the chain per point (each of length n).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FrictionMap {
+    /// μ_k = μ_hys + μ_adh (Eq. 10).
+    pub mu: Vec<f64>,
+    /// μ_hys (Eq. 11).
+    pub mu_hys: Vec<f64>,
+    /// μ_adh (Eq. 16).
+    pub mu_adh: Vec<f64>,
+    /// t = d/σ.
+    pub gap: Vec<f64>,
+    /// t_s.
+    pub summit_gap: Vec<f64>,
+    /// <δ> (m).
+    pub penetration: Vec<f64>,
+    /// λ_min (m).
+    pub lambda_min: Vec<f64>,
+    /// ω_min (rad/s).
+    pub omega_min: Vec<f64>,
+    /// ω_max (rad/s).
+    pub omega_max: Vec<f64>,
+    /// A_c/A_0.
+    pub contact_area: Vec<f64>,
+    /// K of Eq. 11 (Pa m).
+    pub hysteresis_integral: Vec<f64>,
+    /// τ_s (Pa).
+    pub tau_s: Vec<f64>,
+    /// No root of Eq. 15 below ξ∥.
+    pub confined: Vec<bool>,
+    /// The chain has a solution.
+    pub solved: Vec<bool>,
+    /// A modulus was extrapolated beyond a tabulated master curve.
+    pub extrapolated: Vec<bool>,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct Point {
+    c: Coupling,
+    penetration: f64,
+    k: f64,
+    mu_hys: f64,
+    mu_adh: f64,
+    tau: f64,
+    omega_min: f64,
+}
+
+fn at(a: &[f64], i: usize) -> f64 {
+    a[if a.len() == 1 { 0 } else { i }]
+}
+
+impl FrictionModel {
+    /// The model of `track` with height distribution `dist` (φ in units of σ, zero mean and unit
+    /// variance), compound `curve`, shear strength `tau`, penetration factor `b` (> 0) and
+    /// hysteresis prefactor `prefactor`.
+    pub fn new(
+        track: TrackParams,
+        dist: &HeightDistribution,
+        curve: MasterCurve,
+        tau: ShearStrength,
+        b: f64,
+        prefactor: HysteresisPrefactor,
+    ) -> Result<Self> {
+        if !(b.is_finite() && b > 0.0) {
+            return Err(Error::parameter("b", b, "finite and > 0"));
+        }
+        Ok(FrictionModel { track, gap: GapSolver::new(dist), curve, tau, b, prefactor })
+    }
+
+    /// The track.
+    pub fn track(&self) -> &TrackParams {
+        &self.track
+    }
+
+    /// The friction map at the points (σ0_i, v_i, T_i); `tau_points` are τ_s per point (length
+    /// n or 1) when the model's shear strength is [`ShearStrength::PerPoint`].
+    pub fn evaluate(
+        &self,
+        pressure: &[f64],
+        velocity: &[f64],
+        temperature: &[f64],
+        tau_points: Option<&[f64]>,
+    ) -> Result<FrictionMap> {
+        let n = [pressure.len(), velocity.len(), temperature.len()].into_iter().max().unwrap_or(0);
+        for (name, a) in [("pressure", pressure), ("velocity", velocity), ("temperature", temperature)] {
+            if a.is_empty() {
+                return Err(Error::data(name, "empty array"));
+            }
+            if a.len() != 1 && a.len() != n {
+                return Err(Error::data(
+                    name,
+                    format!("{} values do not broadcast against {n} points", a.len()),
+                ));
+            }
+        }
+        if let (ShearStrength::PerPoint, None) = (&self.tau, tau_points) {
+            return Err(Error::data("tau_s", "values per point were not given"));
+        }
+        crate::parallel::install(|| self.evaluate_in_pool(n, pressure, velocity, temperature, tau_points))
+    }
+
+    fn evaluate_in_pool(
+        &self,
+        n: usize,
+        pressure: &[f64],
+        velocity: &[f64],
+        temperature: &[f64],
+        tau_points: Option<&[f64]>,
+    ) -> Result<FrictionMap> {
+        if let Some(i) = pressure.par_iter().position_first(|p| !(p.is_finite() && *p > 0.0)) {
+            return Err(Error::data(
+                "pressure",
+                format!("value {} at index {i}; must be finite and > 0 (Pa)", pressure[i]),
+            ));
+        }
+        if let Some(i) = velocity.par_iter().position_first(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(Error::data(
+                "velocity",
+                format!("value {} at index {i}; must be finite and > 0 (m/s)", velocity[i]),
+            ));
+        }
+        if let Some(i) = temperature.par_iter().position_first(|v| !v.is_finite()) {
+            return Err(Error::data(
+                "temperature",
+                format!("value {} at index {i}; must be finite (°C)", temperature[i]),
+            ));
+        }
+        if let Some(tp) = tau_points {
+            if tp.len() != 1 && tp.len() != n {
+                return Err(Error::data("tau_s", format!("{} values for {n} points", tp.len())));
+            }
+            if let Some(i) = tp.par_iter().position_first(|v| !(v.is_finite() && *v >= 0.0)) {
+                return Err(Error::data(
+                    "tau_s",
+                    format!("value {} at index {i}; must be finite and >= 0 (Pa)", tp[i]),
+                ));
+            }
+        }
+        // (v, T) groups
+        let (group_of, keys) = if velocity.len() == 1 && temperature.len() == 1 {
+            (vec![0u32; n], vec![(velocity[0], temperature[0])])
+        } else {
+            let mut idx: Vec<u32> = (0..n as u32).collect();
+            let key = |i: u32| (at(velocity, i as usize).to_bits(), at(temperature, i as usize).to_bits());
+            idx.par_sort_unstable_by_key(|&i| key(i));
+            let mut group_of = vec![0u32; n];
+            let mut keys = Vec::new();
+            let mut last = None;
+            for &i in &idx {
+                let k = key(i);
+                if last != Some(k) {
+                    keys.push((at(velocity, i as usize), at(temperature, i as usize)));
+                    last = Some(k);
+                }
+                group_of[i as usize] = (keys.len() - 1) as u32;
+            }
+            (group_of, keys)
+        };
+        // 1. per (v, T)
+        let groups: Vec<(Excitation, f64)> = keys
+            .par_iter()
+            .map(|&(v, t)| {
+                let ex = Excitation::new(&self.track, &self.curve, v, t)?;
+                let tau = match self.tau {
+                    ShearStrength::PerPoint => f64::NAN,
+                    _ => self.tau.at(v)?,
+                };
+                Ok((ex, tau))
+            })
+            .collect::<Result<_>>()?;
+        // 2. per point
+        let mut points: Vec<Point> = (0..n)
+            .into_par_iter()
+            .with_min_len(16)
+            .map(|i| {
+                let (ex, tau) = groups[group_of[i] as usize];
+                let p = at(pressure, i);
+                let c = solve_point(&self.track, &self.gap, &self.curve, &ex, p)?;
+                let tau = tau_points.map_or(tau, |tp| at(tp, i));
+                Ok(Point {
+                    c,
+                    penetration: self.b * self.track.sigma * c.f1,
+                    tau,
+                    omega_min: ex.omega_min,
+                    ..Default::default()
+                })
+            })
+            .collect::<Result<_>>()?;
+        // 3. cumulative K tables of the shared (v, T)
+        let mut count = vec![0usize; keys.len()];
+        let mut u_max = vec![0.0f64; keys.len()];
+        for (i, pt) in points.iter().enumerate() {
+            let g = group_of[i] as usize;
+            count[g] += 1;
+            if pt.c.solved && !pt.c.confined {
+                u_max[g] = u_max[g].max((self.track.xi_par / pt.c.lambda_min).ln());
+            }
+        }
+        let tables: Vec<(Option<Vec<f64>>, bool)> = (0..keys.len())
+            .into_par_iter()
+            .map(|g| {
+                if count[g] < HYSTERESIS_TABLE_MIN_POINTS || u_max[g] <= 0.0 {
+                    return Ok((None, false));
+                }
+                let integrand = Integrand::new(&self.track, &self.curve, groups[g].0);
+                let t = integrand.table(u_max[g])?;
+                Ok((Some(t), integrand.extrapolated()))
+            })
+            .collect::<Result<_>>()?;
+        // 4. per point: K, μ
+        let c_h = self.prefactor.value();
+        points.par_iter_mut().with_min_len(16).enumerate().try_for_each(|(i, pt)| -> Result<()> {
+            let g = group_of[i] as usize;
+            let p = at(pressure, i);
+            if !pt.c.solved {
+                pt.k = f64::NAN;
+                pt.mu_hys = f64::NAN;
+                pt.mu_adh = f64::NAN;
+                return Ok(());
+            }
+            let u = if pt.c.confined { 0.0 } else { (self.track.xi_par / pt.c.lambda_min).ln() };
+            let integrand = Integrand::new(&self.track, &self.curve, groups[g].0);
+            pt.k = integrand.k(u, tables[g].0.as_deref())?;
+            pt.c.extrapolated |= integrand.extrapolated() || (tables[g].1 && u > 0.0);
+            pt.mu_hys = mu_hys(c_h, pt.penetration, pt.k, p, self.track.xi_par);
+            pt.mu_adh = mu_adh(pt.tau, p, pt.c.contact_area);
+            Ok(())
+        })?;
+        if let Source::Table(t) = self.curve.source() {
+            if !t.extrapolate() {
+                if let Some(i) = points.par_iter().position_first(|pt| pt.c.extrapolated) {
+                    let (lo, hi) = t.omega_range();
+                    let pt = &points[i];
+                    return Err(Error::data(
+                        "omega",
+                        format!(
+                            "at point {i} the excitation window ω = {:e} … {:e} rad/s (T = {} °C) \
+                             reaches outside the measured master curve ({lo:e} … {hi:e} rad/s at T_ref); \
+                             build it with extrapolate=True to continue it (flagged)",
+                            pt.omega_min,
+                            pt.c.omega_max,
+                            at(temperature, i)
+                        ),
+                    ));
+                }
+            }
+        }
+        let mut m = FrictionMap::default();
+        let col = |f: &(dyn Fn(&Point) -> f64 + Sync)| -> Vec<f64> { points.par_iter().map(f).collect() };
+        m.mu_hys = col(&|p| p.mu_hys);
+        m.mu_adh = col(&|p| p.mu_adh);
+        m.mu = col(&|p| p.mu_hys + p.mu_adh);
+        m.gap = col(&|p| p.c.gap);
+        m.summit_gap = col(&|p| p.c.summit_gap);
+        m.penetration = col(&|p| p.penetration);
+        m.lambda_min = col(&|p| p.c.lambda_min);
+        m.omega_min = col(&|p| p.omega_min);
+        m.omega_max = col(&|p| p.c.omega_max);
+        m.contact_area = col(&|p| p.c.contact_area);
+        m.hysteresis_integral = col(&|p| p.k);
+        m.tau_s = col(&|p| p.tau);
+        m.confined = points.par_iter().map(|p| p.c.confined).collect();
+        m.solved = points.par_iter().map(|p| p.c.solved).collect();
+        m.extrapolated = points.par_iter().map(|p| p.c.extrapolated).collect();
+        Ok(m)
+    }
+}
