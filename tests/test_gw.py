@@ -19,7 +19,7 @@ mp.mp.dps = 40
 
 def gauss_mpmath(n: float, t: float) -> float:
     """F_n(t) = Γ(n+1)/√(2π) e^(−t²/4) D_(−n−1)(t), the parabolic-cylinder closed form."""
-    v = mp.gamma(n + 1) / mp.sqrt(2 * mp.pi) * mp.exp(-mp.mpf(t) ** 2 / 4) * mp.pcfd(-n - 1, t)
+    v = mp.gamma(n + 1) / mp.sqrt(2 * mp.pi) * mp.exp(-(mp.mpf(t) ** 2) / 4) * mp.pcfd(-n - 1, t)
     return float(v)
 
 
@@ -96,7 +96,11 @@ def test_empirical_tree_of_a_large_skewed_sample_matches_the_direct_sum(n: float
 def test_empirical_normalises_to_zero_mean_and_unit_variance() -> None:
     z = np.random.default_rng(1).normal(3.0, 2.0, 1000)
     d = rt.HeightDistribution.empirical(z)
-    assert (d.mean, d.std, d.kind) == (pytest.approx(0.0, abs=1e-15), pytest.approx(1.0), "empirical")
+    assert (d.mean, d.std, d.kind) == (
+        pytest.approx(0.0, abs=1e-15),
+        pytest.approx(1.0),
+        "empirical",
+    )
     # F_1(t) for t below every sample is the mean distance E[z − t] = −t
     assert rt.gw(1.0, -50.0, d) == pytest.approx(50.0, rel=1e-14)
     assert rt.gw(2.0, -50.0, d) == pytest.approx(2500.0 + 1.0, rel=1e-12)
@@ -143,9 +147,7 @@ def test_histogram_normalised_has_unit_variance() -> None:
     assert rt.gw(2.0, -10.0, d) == pytest.approx(101.0, rel=1e-13)
 
 
-@given(
-    scale=st.floats(0.2, 3.0), shift=st.floats(-2, 2), n=st.sampled_from([0.0, 1.0, 1.5, 0.8])
-)
+@given(scale=st.floats(0.2, 3.0), shift=st.floats(-2, 2), n=st.sampled_from([0.0, 1.0, 1.5, 0.8]))
 def test_affine_image_is_scale_to_the_n_times_f_at_the_mapped_gap(
     scale: float, shift: float, n: float
 ) -> None:
