@@ -133,7 +133,7 @@ def test_histogram_agrees_with_quad_and_exact_bin_integrals() -> None:
             assert got == pytest.approx(float(exact), rel=1e-13)
             pts = [e for e in edges if e > t]
             by_quad = sum(
-                integrate.quad(lambda z, t=t: (z - t) ** n * phi(z), a, b, epsrel=1e-12)[0]
+                integrate.quad(lambda z, t=t, n=n: (z - t) ** n * phi(z), a, b, epsrel=1e-12)[0]
                 for a, b in zip([t, *pts[:-1]], pts, strict=True)
                 if b > a
             )

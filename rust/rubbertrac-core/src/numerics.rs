@@ -149,15 +149,13 @@ pub fn integrate(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, rtol: f64, atol:
     }
 }
 
-/// A root of f in [a, b] by Brent's method, given f(a) = `fa` and f(b) = `fb` of opposite
-/// signs (or one of them 0). Stops when the bracket is shorter than 2 (`xtol` + 2ε|x|) or
+/// A root of f in [a, b] by Brent's method, given the ends `(a, f(a))` and `(b, f(b))` with
+/// f values of opposite signs (or one of them 0). Stops when the bracket is shorter than 2 (`xtol` + 2ε|x|) or
 /// |f(x)| ≤ `ftol`. Returns (x, f(x)). Fails (NoConvergence) after `max_iter` steps.
 pub fn brent_root(
     mut f: impl FnMut(f64) -> f64,
-    a: f64,
-    b: f64,
-    fa: f64,
-    fb: f64,
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
     xtol: f64,
     ftol: f64,
     max_iter: usize,

@@ -227,23 +227,26 @@ pub const GW_GAUSS_F1_CLOSED_MAX_T: f64 = 1.0;
 pub const GW_GAUSS_RTOL: f64 = 1e-13;
 
 /// Samples per leaf of the empirical GW multipole tree, summed directly when the gap is near.
-pub const GW_TREE_LEAF: usize = 128;
+pub const GW_TREE_LEAF: usize = 256;
 
 /// Normalised moments kept per node of the empirical GW tree (the binomial series' length).
-pub const GW_TREE_MOMENTS: usize = 40;
+pub const GW_TREE_MOMENTS: usize = 32;
 
 /// The empirical GW tree accepts a node of half-width h at distance R above the gap when
 /// h ≤ θ R with θ = min([`GW_TREE_THETA`], [`GW_TREE_THETA_N`]/n): the series then converges
-/// at least as 2^(−k), and for large n the terms cannot exceed the sum by more than
+/// at least as 0.4^k (for n = 3/2 its tail after 32 terms is below 3e-17 of the leading
+/// term), and for large n the terms cannot exceed the sum by more than
 /// ((1 + θ)/(1 − θ))^n ≤ 10³ (no cancellation).
-pub const GW_TREE_THETA: f64 = 0.5;
+/// Measured (10⁷ samples, 2 busy cores): moments 32 and leaves of 256 build the tree in ~0.3 s;
+/// a query costs ~5 µs.
+pub const GW_TREE_THETA: f64 = 0.4;
 /// See [`GW_TREE_THETA`].
 pub const GW_TREE_THETA_N: f64 = 3.45;
 
 /// The series of a node is cut where the bound of its remaining terms falls below this
 /// (relative to its leading term); a node whose series does not reach it within
 /// [`GW_TREE_MOMENTS`] terms is opened instead.
-pub const GW_TREE_SERIES_TOL: f64 = 1e-17;
+pub const GW_TREE_SERIES_TOL: f64 = 1e-16;
 
 /// Nodes of the table of ln F_{3/2} that starts the load → gap inversion (Eq. 13); the table
 /// only brackets the root and guesses it, the root itself is polished on the exact F_{3/2}.
@@ -281,9 +284,12 @@ pub const CONTACT_FTOL: f64 = 1e-14;
 /// Iteration cap of the Brent solve of Eq. 15.
 pub const CONTACT_MAX_ITER: usize = 200;
 
-/// Panels of the hysteresis integral K (Eq. 11) in u = ln(f/f_min): a quarter decade each,
-/// each integrated adaptively to [`HYSTERESIS_RTOL`].
-pub const HYSTERESIS_PANEL: f64 = 0.575_646_273_248_511_4;
+/// Panels of the hysteresis integral K (Eq. 11) in u = ln(f/f_min): half a decade each, each
+/// integrated adaptively to [`HYSTERESIS_RTOL`]. The Maxwell terms of a Prony G″ have poles
+/// at ±iπ/2 in u, so on half a decade the 7-point Gauss rule is already good to ~3e-11 and
+/// QUADPACK's estimate accepts the 15-point value in one pass (measured: a quarter decade
+/// costs twice the evaluations for the same result; a decade needs bisections).
+pub const HYSTERESIS_PANEL: f64 = 1.151_292_546_497_022_8;
 
 /// Relative tolerance of each panel of K (the integrand is positive, so the total meets it too;
 /// the issue asks 1e-8).
@@ -294,8 +300,10 @@ pub const HYSTERESIS_RTOL: f64 = 1e-11;
 pub const HYSTERESIS_TABLE_MIN_POINTS: usize = 4;
 
 /// Range of t of the Gaussian GW Taylor tables ([`crate::contact::gw`]); outside it the
-/// quadrature is used (F_{3/2}(40) ≈ 1e-350: beyond, pressures far below any tire's).
-pub const GW_GAUSS_TAYLOR_RANGE: (f64, f64) = (-12.0, 40.0);
+/// quadrature is used. Above: F_{3/2}(40) ≈ 1e-350, pressures far below any tire's. Below: the
+/// scaled values F_n/φ grow as e^(t²/2) and stay finite down to t ≈ −37 (F_{3/2}(−35) ≈ 207,
+/// pressures far above the compound's modulus).
+pub const GW_GAUSS_TAYLOR_RANGE: (f64, f64) = (-35.0, 40.0);
 
 /// Node spacing of the Gaussian GW Taylor tables (|s| ≤ 0.025 from a node).
 pub const GW_GAUSS_TAYLOR_STEP: f64 = 0.05;

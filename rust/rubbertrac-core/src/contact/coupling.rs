@@ -205,7 +205,7 @@ pub fn solve_point(
             (c.lambda_min, c.omega_max, c.modulus_max, c.contact_area) = (nan, nan, nan, nan);
             return Ok(c);
         }
-        brent_root(&mut h, lo, hi, flo, fhi, CONTACT_XTOL, CONTACT_FTOL, CONTACT_MAX_ITER)?.0
+        brent_root(&mut h, (lo, flo), (hi, fhi), CONTACT_XTOL, CONTACT_FTOL, CONTACT_MAX_ITER)?.0
     };
     let ln_g2 = ln_modulus(x);
     c.extrapolated |= extrapolated.get();

@@ -427,16 +427,27 @@ impl Empirical {
                     format!("value {} at index {i}; samples must be finite", samples[i]),
                 ));
             }
-            let mut z = samples.to_vec();
-            z.par_sort_unstable_by(f64::total_cmp);
-            Ok(z)
+            // sort the IEEE bit patterns mapped to an order-preserving u64 (integer compares;
+            // the samples are finite, so the total order is the numeric one)
+            let key = |v: f64| {
+                let b = v.to_bits();
+                if b >> 63 == 1 {
+                    !b
+                } else {
+                    b | (1 << 63)
+                }
+            };
+            let unkey = |k: u64| f64::from_bits(if k >> 63 == 1 { k & !(1 << 63) } else { !k });
+            let mut keys: Vec<u64> = samples.par_iter().map(|&v| key(v)).collect();
+            keys.par_sort_unstable();
+            Ok(keys.into_par_iter().map(unkey).collect())
         })?;
         let n = z.len() as f64;
         let mean = crate::parallel::install(|| z.par_iter().sum::<f64>()) / n;
         let var = crate::parallel::install(|| z.par_iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()) / n;
         let std = var.sqrt();
         let (mean, std) = if normalize {
-            if z.len() < 2 || !(std > 1e-12 * mean.abs().max(z[z.len() - 1].abs())) {
+            if z.len() < 2 || std <= 1e-12 * mean.abs().max(z[z.len() - 1].abs()) {
                 return Err(Error::insufficient(
                     "samples",
                     format!("{} samples with rms {std:e}: no spread to normalise", z.len()),
@@ -553,19 +564,25 @@ impl Tree {
                     let mut m = [0.0; P];
                     m[0] = 1.0;
                     if nd.h > 0.0 {
+                        // powers of all samples of the leaf advanced together (independent
+                        // multiplies, four partial sums per power: no serial dependency chain)
                         let inv = 1.0 / nd.h;
-                        for &v in &z[nd.lo..nd.hi] {
-                            let x = (v - nd.c) * inv;
-                            let mut p = x;
-                            for mk in m.iter_mut().skip(1) {
-                                *mk += p;
-                                p *= x;
-                            }
+                        let mut x = [0.0; GW_TREE_LEAF];
+                        let cnt = nd.hi - nd.lo;
+                        for (xi, &v) in x.iter_mut().zip(&z[nd.lo..nd.hi]) {
+                            *xi = (v - nd.c) * inv;
                         }
-                        let cnt = (nd.hi - nd.lo) as f64;
-                        m[0] = cnt;
-                        for mk in m.iter_mut() {
-                            *mk /= cnt;
+                        let mut pw = x;
+                        for mk in m.iter_mut().skip(1) {
+                            let mut acc = [0.0; 4];
+                            for (q, (p, xi)) in pw[..cnt].iter_mut().zip(&x[..cnt]).enumerate() {
+                                acc[q & 3] += *p;
+                                *p *= *xi;
+                            }
+                            *mk = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+                        }
+                        for mk in m.iter_mut().skip(1) {
+                            *mk /= cnt as f64;
                         }
                     }
                     m.into_iter()
@@ -746,7 +763,7 @@ impl Histogram {
                 format!("value {} at index {i}; edges must be finite", edges[i]),
             ));
         }
-        if let Some(i) = edges.windows(2).position(|w| !(w[1] > w[0])) {
+        if let Some(i) = edges.windows(2).position(|w| w[1] <= w[0]) {
             return Err(Error::data(
                 "edges",
                 format!(

@@ -15,7 +15,7 @@ fn gauss_kronrod_integrates_smooth_and_kinked_functions_to_tolerance() {
 #[test]
 fn brent_finds_roots_to_tolerance_and_refuses_a_non_bracket() {
     let f = |x: f64| x * x * x - 2.0;
-    let (x, fx) = brent_root(f, 0.0, 2.0, f(0.0), f(2.0), 1e-15, 0.0, 100).unwrap();
+    let (x, fx) = brent_root(f, (0.0, f(0.0)), (2.0, f(2.0)), 1e-15, 0.0, 100).unwrap();
     assert!((x - 2f64.cbrt()).abs() < 1e-14 && fx.abs() < 1e-13);
-    assert!(brent_root(f, 2.0, 3.0, f(2.0), f(3.0), 1e-15, 0.0, 100).is_err());
+    assert!(brent_root(f, (2.0, f(2.0)), (3.0, f(3.0)), 1e-15, 0.0, 100).is_err());
 }
