@@ -1214,6 +1214,37 @@ case(
 )
 
 
+_cal = rt.calibrate
+_P3, _V3 = np.array([1e5, 2e5, 3e5]), np.array([0.01, 0.1, 1.0])
+case("calibrate", "mu-nan", lambda: _cal(_TR, _SBR, _P3, _V3, 20.0, [0.5, NAN, 0.5]), D, "mu")
+case("calibrate", "two-points", lambda: _cal(_TR, _SBR, _P3[:2], 1.0, 20.0, [0.5, 0.6]), I, "mu")
+case(
+    "calibrate",
+    "shapes",
+    lambda: _cal(_TR, _SBR, _P3, _V3, 20.0, np.ones(4)),
+    D,
+    "broadcast",
+)
+case(
+    "calibrate",
+    "sigma-zero",
+    lambda: _cal(_TR, _SBR, _P3, _V3, 20.0, [0.5, 0.6, 0.7], sigma=0.0),
+    D,
+    "sigma",
+)
+case(
+    "calibrate",
+    "b-negative",
+    lambda: _cal(_TR, _SBR, _P3, _V3, 20.0, [-0.5, -0.6, -0.7]),
+    P,
+    r"\bb\b",
+)
+case(
+    "calibrate", "pressure-zero", lambda: _cal(_TR, _SBR, 0.0, _V3, 20.0, [0.5] * 3), D, "pressure"
+)
+case("calibrate", "track-none", lambda: _cal(None, _SBR, _P3, _V3, 20.0, [0.5] * 3), P, "track")
+
+
 @pytest.fixture(autouse=True)
 def _restore_threads():
     n = rt.get_num_threads()
@@ -1245,6 +1276,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "LoadExponent",
         "FootprintRegions",
         "TreadDeformation",
+        "Calibration",
         "get_num_threads",
     }
     public = {

@@ -258,3 +258,36 @@ def test_evaluation_is_not_slow_for_a_moderate_map() -> None:
     r = model.evaluate(np.logspace(4, 6, 100)[:, None], np.logspace(-3, 1, 100), 20.0)
     assert r.mu.shape == (100, 100) and np.all(np.isfinite(r.mu))
     assert time.perf_counter() - t < 60
+
+
+def test_calibrate_recovers_b_and_tau_s_from_synthetic_measurements() -> None:
+    tr = TRACKS["blunt"]
+    truth = rt.FrictionModel(tr, SBR, tau_s=0.7e6, b=1.6)
+    p = np.array([1e5, 2e5, 3e5, 5e5])[:, None]
+    v = np.logspace(-3, 0.5, 8)
+    mu = truth.evaluate(p, v, 20.0).mu
+    cal = rt.calibrate(tr, SBR, p, v, 20.0, mu)
+    assert cal.b == pytest.approx(1.6, rel=1e-9)
+    assert cal.tau_s == pytest.approx(0.7e6, rel=1e-9)
+    assert cal.rms < 1e-10 and not cal.tau_s_at_bound
+    # with noise of known σ, the errors are absolute and the truth lies within a few of them
+    rng = np.random.default_rng(2)
+    noisy = mu + rng.normal(0, 0.01, mu.shape)
+    cal2 = rt.calibrate(tr, SBR, p, v, 20.0, noisy, sigma=0.01)
+    assert abs(cal2.b - 1.6) < 5 * cal2.b_stderr
+    assert abs(cal2.tau_s - 0.7e6) < 5 * cal2.tau_s_stderr
+    assert float(cal2.model.evaluate(3e5, 1.0, 20.0).mu) == pytest.approx(
+        float(rt.FrictionModel(tr, SBR, tau_s=cal2.tau_s, b=cal2.b).evaluate(3e5, 1.0, 20.0).mu)
+    )
+
+
+def test_calibrate_imposes_tau_s_at_least_zero() -> None:
+    tr = TRACKS["gaussian"]
+    hyst_only = rt.FrictionModel(tr, SBR, tau_s=0.0, b=1.3)
+    p, v = np.array([1e5, 3e5])[:, None], np.logspace(-2, 0, 5)
+    adh = rt.FrictionModel(tr, SBR, tau_s=0.3e6).evaluate(p, v, 20.0).mu_adh
+    mu = hyst_only.evaluate(p, v, 20.0).mu - adh  # needs τ_s = −0.3 MPa unconstrained
+    cal = rt.calibrate(tr, SBR, p, v, 20.0, mu)
+    assert cal.tau_s_at_bound and cal.tau_s == 0.0 and cal.b > 0
+    h = hyst_only.evaluate(p, v, 20.0).mu_hys / 1.3
+    assert cal.b == pytest.approx(float(np.sum(h * mu) / np.sum(h * h)), rel=1e-9)

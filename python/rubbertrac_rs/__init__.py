@@ -25,11 +25,13 @@ from rubbertrac_rs.contact import (
     gw,
 )
 from rubbertrac_rs.friction import (
+    Calibration,
     FootprintRegions,
     FrictionModel,
     FrictionResult,
     LoadExponent,
     TreadDeformation,
+    calibrate,
     tread_deformation_friction,
 )
 from rubbertrac_rs.io import (
@@ -66,6 +68,7 @@ from rubbertrac_rs.surface import (
 
 __all__ = [
     "Arrhenius",
+    "Calibration",
     "ConvergenceError",
     "Despiked",
     "EXAMPLES",
@@ -92,6 +95,7 @@ __all__ = [
     "Track",
     "TreadDeformation",
     "WLF",
+    "calibrate",
     "despike",
     "detrend",
     "example_path",

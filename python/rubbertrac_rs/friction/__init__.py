@@ -1,5 +1,9 @@
 """Friction of a compound on a track (MODEL.md §4–5): μ_hys, μ_adh, μ_k and tread deformation."""
 
+from rubbertrac_rs.friction._calibrate import (
+    Calibration,
+    calibrate,
+)
 from rubbertrac_rs.friction._model import (
     FootprintRegions,
     FrictionModel,
@@ -12,10 +16,12 @@ from rubbertrac_rs.friction._tread import (
 )
 
 __all__ = [
+    "Calibration",
     "FootprintRegions",
     "FrictionModel",
     "FrictionResult",
     "LoadExponent",
     "TreadDeformation",
+    "calibrate",
     "tread_deformation_friction",
 ]

@@ -1,0 +1,178 @@
+"""Calibration of the friction model's constants b and τ_s to measured μ(v) (MODEL.md §3–4)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
+from rubbertrac_rs._validation import as_float_array
+from rubbertrac_rs.friction._model import FrictionModel
+from rubbertrac_rs.material._master import MasterCurve
+from rubbertrac_rs.surface._track import Track
+
+__all__ = ["Calibration", "calibrate"]
+
+
+@dataclass(frozen=True, eq=False)
+class Calibration:
+    """b and τ_s fitted to measured friction coefficients.
+
+    Attributes
+    ----------
+    b : float
+        Penetration factor of Eq. 12.
+    tau_s : float
+        Interfacial shear strength in Pa (Eq. 16).
+    b_stderr, tau_s_stderr : float
+        Standard errors (from ``sigma`` if given, else scaled by the residual variance, as
+        ``scipy.optimize.curve_fit`` with ``absolute_sigma`` set accordingly).
+    covariance : ndarray, shape (2, 2)
+        Covariance of (b, τ_s); the τ_s row and column are 0 when τ_s sits at its bound 0.
+    tau_s_at_bound : bool
+        The unconstrained fit gave τ_s < 0; τ_s = 0 was imposed and b refitted alone.
+    residuals : ndarray
+        μ_measured − μ_model at the points.
+    rms : float
+        rms of the residuals.
+    model : FrictionModel
+        The model with the fitted b and τ_s.
+    """
+
+    b: float
+    tau_s: float
+    b_stderr: float
+    tau_s_stderr: float
+    covariance: NDArray[np.float64]
+    tau_s_at_bound: bool
+    residuals: NDArray[np.float64]
+    rms: float
+    model: FrictionModel
+
+
+def calibrate(
+    track: Track,
+    material: MasterCurve,
+    pressure: ArrayLike,
+    velocity: ArrayLike,
+    temperature: ArrayLike,
+    mu: ArrayLike,
+    *,
+    sigma: ArrayLike | None = None,
+    hysteresis_prefactor: str | float = "pi",
+) -> Calibration:
+    r"""Fit b (Eq. 12) and a constant τ_s (Eq. 16) to measured μ at (σ0, v, T) points.
+
+    μ_k = μ_hys + μ_adh is linear in both constants: μ_hys ∝ <δ> = b σ F_1(t) and
+    μ_adh = τ_s A_c/(A_0 σ0), while the gap, λ_min and A_c/A_0 do not depend on them. So
+    μ_i = b H_i + τ_s A_i with H_i = μ_hys(b = 1) and A_i = (A_c/A_0)_i/σ0_i from one
+    evaluation of the chain, and (b, τ_s) is the (weighted) linear least-squares solution,
+    with the covariance of the normal equations. τ_s ≥ 0 is enforced (fit of b alone with
+    τ_s = 0, flagged) and b > 0 is required.
+
+    Parameters
+    ----------
+    track, material : Track, MasterCurve
+        As for :class:`FrictionModel`.
+    pressure, velocity, temperature : array_like
+        The measurement conditions (Pa, m/s, °C), broadcast together.
+    mu : array_like
+        Measured friction coefficients, broadcast with the conditions; at least 3 points.
+    sigma : array_like, optional
+        Standard uncertainties of ``mu`` (> 0): weights 1/σ² and absolute errors. Default:
+        equal weights, errors scaled by the residual variance.
+    hysteresis_prefactor : {"pi", "printed"} or float
+        c_H (see :class:`FrictionModel`); b absorbs any other choice.
+
+    Returns
+    -------
+    Calibration
+
+    Raises
+    ------
+    InvalidDataError
+        Non-finite μ, σ ≤ 0, shapes that do not broadcast, points without a solution.
+    InsufficientDataError
+        Fewer than 3 points, or data that cannot separate b from τ_s (H and A proportional).
+    InvalidParameterError
+        The data give b ≤ 0 (hysteresis cannot explain them with a positive penetration).
+    """
+    probe = FrictionModel(
+        track, material, tau_s=1.0, b=1.0, hysteresis_prefactor=hysteresis_prefactor
+    )
+    m = as_float_array("mu", mu, allow_empty=True)
+    m = m.reshape(np.shape(mu))
+    r = probe.evaluate(pressure, velocity, temperature)
+    try:
+        shape = np.broadcast_shapes(np.shape(r.mu), m.shape)
+    except ValueError:
+        raise InvalidDataError(
+            f"mu of shape {m.shape} does not broadcast against the points of shape {np.shape(r.mu)}"
+        ) from None
+    y = np.broadcast_to(m, shape).ravel()
+    if not np.all(np.isfinite(y)):
+        raise InvalidDataError("mu: values must be finite")
+    if y.size < 3:
+        raise InsufficientDataError(f"mu: {y.size} points; the fit of b and tau_s needs at least 3")
+    if not np.all(np.broadcast_to(r.solved, shape)):
+        raise InvalidDataError("pressure: the chain has no solution at some points")
+    p = np.broadcast_to(np.asarray(pressure, dtype=float), shape).ravel()
+    h = np.broadcast_to(r.mu_hys, shape).ravel()
+    a = np.broadcast_to(r.contact_area, shape).ravel() / p
+    if sigma is None:
+        w = np.ones_like(y)
+    else:
+        s = np.broadcast_to(as_float_array("sigma", sigma), shape).ravel()
+        if not np.all(np.isfinite(s) & (s > 0)):
+            raise InvalidDataError("sigma: uncertainties must be finite and > 0")
+        w = 1.0 / s
+    x = np.column_stack([h, a])
+    xs = x * w[:, None]
+    ys = y * w
+    # columns scaled to unit norm for the conditioning of the normal equations
+    norms = np.linalg.norm(xs, axis=0)
+    if not np.all(norms > 0):
+        raise InsufficientDataError("mu: the points carry no hysteresis or no adhesion term")
+    u = xs / norms
+    if np.linalg.cond(u) > 1e8:
+        raise InsufficientDataError(
+            "mu: hysteresis and adhesion terms are proportional over these points; "
+            "measure over a wider range of velocity or pressure to separate b and tau_s"
+        )
+    coef, *_ = np.linalg.lstsq(u, ys, rcond=None)
+    b, tau = coef / norms
+    at_bound = bool(tau < 0)
+    cov: NDArray[np.float64] = np.zeros((2, 2))
+    dof = max(y.size - 2, 1)
+    if at_bound:
+        tau = 0.0
+        b = float(ys @ xs[:, 0] / (xs[:, 0] @ xs[:, 0]))
+        res_w = ys - xs[:, 0] * b
+        s2 = 1.0 if sigma is not None else float(res_w @ res_w) / max(y.size - 1, 1)
+        cov[0, 0] = s2 / float(xs[:, 0] @ xs[:, 0])
+    else:
+        res_w = ys - xs @ np.array([b, tau])
+        s2 = 1.0 if sigma is not None else float(res_w @ res_w) / dof
+        cov = np.asarray(s2 * np.linalg.inv(xs.T @ xs), dtype=np.float64)
+    if not b > 0:
+        raise InvalidParameterError(
+            f"b: the data give b = {b:.4g} <= 0; the hysteresis term cannot explain them"
+        )
+    model = FrictionModel(
+        track, material, tau_s=float(tau), b=float(b), hysteresis_prefactor=hysteresis_prefactor
+    )
+    resid = y - (b * h + tau * a)
+    return Calibration(
+        b=float(b),
+        tau_s=float(tau),
+        b_stderr=math.sqrt(max(cov[0, 0], 0.0)),
+        tau_s_stderr=math.sqrt(max(cov[1, 1], 0.0)),
+        covariance=cov,
+        tau_s_at_bound=at_bound,
+        residuals=resid.reshape(shape),
+        rms=float(np.sqrt(np.mean(resid**2))),
+        model=model,
+    )
