@@ -300,3 +300,7 @@ impl FrictionModel {
         Ok(m)
     }
 }
+
+#[cfg(test)]
+#[path = "tests/model.rs"]
+mod tests;
