@@ -261,7 +261,7 @@ pub const GAP_TABLE_BELOW: f64 = 4.0;
 
 /// The load → gap inversion (Eq. 13) stops when |ln F_{3/2}(t_s) − ln y| is at most this
 /// (relative residual of Eq. 13), or the bracket is at rounding level.
-pub const GAP_LN_TOL: f64 = 1e-14;
+pub const GAP_LN_TOL: f64 = 1e-13;
 
 /// Iteration cap of the load → gap inversion (safeguarded Newton, quadratic from the table's
 /// guess; measured 1–3 iterations).

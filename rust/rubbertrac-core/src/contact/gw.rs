@@ -678,36 +678,31 @@ impl Tree {
                     let m = &self.moments[lev][idx * P..(idx + 1) * P];
                     let cnt = (nd.hi - nd.lo) as f64;
                     let x = nd.h / r;
-                    let mut done = true;
-                    let mut vals = [0.0; 2];
-                    for q in 0..no {
-                        let n = orders[q];
-                        let mut s = 0.0;
-                        let mut xp = 1.0;
-                        let mut ok = false;
-                        for k in 0..P {
-                            let term = coef[q][k] * xp;
-                            s += term * m[k];
-                            // tail bound of the remaining terms (|m_k| ≤ 1, |C(n, k)| falling)
-                            if (k as f64) > n && term.abs() <= GW_TREE_SERIES_TOL * (1.0 - x) {
-                                ok = true;
-                                break;
-                            }
-                            if coef[q][k] == 0.0 && (k as f64) > n {
-                                ok = true;
-                                break;
-                            }
-                            xp *= x;
+                    // both orders share the powers of x; the series of each stops where the
+                    // bound of its remaining terms (|m_k| ≤ 1, |C(n, k)| falling for k > n)
+                    // is below the tolerance
+                    let tol = GW_TREE_SERIES_TOL * (1.0 - x);
+                    let nmax = orders[..no].iter().fold(0.0f64, |a, &b| a.max(b));
+                    let mut sums = [0.0f64; 2];
+                    let mut xp = 1.0;
+                    let mut ok = false;
+                    for k in 0..P {
+                        let mk = m[k] * xp;
+                        let mut small = (k as f64) > nmax;
+                        for q in 0..no {
+                            let c = coef[q][k];
+                            sums[q] += c * mk;
+                            small &= (c * xp).abs() <= tol;
                         }
-                        if !ok {
-                            done = false;
+                        if small {
+                            ok = true;
                             break;
                         }
-                        vals[q] = cnt * pow(r, n) * s;
+                        xp *= x;
                     }
-                    if done {
+                    if ok {
                         for q in 0..no {
-                            out[q] += vals[q];
+                            out[q] += cnt * pow(r, orders[q]) * sums[q];
                         }
                         continue;
                     }
