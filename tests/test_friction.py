@@ -207,11 +207,12 @@ def test_table_material_with_extrapolation_flags_the_points() -> None:
     gp, gpp = np.array([SBR.storage(x, 20.0) for x in w]), np.array([SBR.loss(x, 20.0) for x in w])
     tab = rt.MasterCurve.from_table(w, gp, gpp, t_ref=20.0, unit="rad/s", extrapolate=True)
     r = rt.FrictionModel(TRACKS["gaussian"], tab, tau_s=1e6).evaluate(3e5, [1e-3, 1.0], 20.0)
-    assert r.extrapolated.tolist() == [False, True] or r.extrapolated[1]
+    # the window at 1 mm/s lies inside 1 … 1e4 rad/s, the one at 1 m/s reaches beyond
+    assert r.omega_max[0] < 1e4 < r.omega_max[1]
+    assert r.extrapolated.tolist() == [False, True]
     r_prony = rt.FrictionModel(TRACKS["gaussian"], SBR, tau_s=1e6).evaluate(3e5, 1e-3, 20.0)
-    if not r.extrapolated[0]:
-        # inside the table the log–log PCHIP of the same curve agrees to interpolation accuracy
-        assert float(r.mu[0]) == pytest.approx(float(r_prony.mu), rel=2e-3)
+    # inside the table the log–log PCHIP of the same curve agrees to interpolation accuracy
+    assert float(r.mu[0]) == pytest.approx(float(r_prony.mu), rel=2e-3)
 
 
 def test_load_exponent_fits_a_power_law_to_mu_of_pressure() -> None:

@@ -78,7 +78,9 @@ class FrictionResult:
         False where the chain has no solution (no root of Eq. 15 down to 10⁻¹² ξ∥, or no
         height of φ above the gap: F_0(t) = 0); there λ_min, ω_max, A_c/A_0 and μ are NaN.
     extrapolated : ndarray of bool
-        A modulus was taken beyond a tabulated master curve built with ``extrapolate=True``.
+        The excitation window [ω_min, ω_max], reduced to T_ref (ω a_T), leaves a tabulated
+        master curve built with ``extrapolate=True`` (its moduli there are the end-slope
+        continuation); always False for a Prony series.
     """
 
     mu: Any

@@ -231,22 +231,34 @@ impl FrictionModel {
                 u_max[g] = u_max[g].max((self.track.xi_par / pt.c.lambda_min).ln());
             }
         }
-        let tables: Vec<(Option<Vec<f64>>, bool)> = (0..keys.len())
+        let tables: Vec<Option<Vec<f64>>> = (0..keys.len())
             .into_par_iter()
             .map(|g| {
                 if count[g] < HYSTERESIS_TABLE_MIN_POINTS || u_max[g] <= 0.0 {
-                    return Ok((None, false));
+                    return Ok(None);
                 }
                 let integrand = Integrand::new(&self.track, &self.curve, groups[g].0);
-                let t = integrand.table(u_max[g])?;
-                Ok((Some(t), integrand.extrapolated()))
+                integrand.table(u_max[g]).map(Some)
             })
             .collect::<Result<_>>()?;
         // 4. per point: K, μ
         let c_h = self.prefactor.value();
+        // a point is extrapolated when its excitation window [ω_min, ω_max], reduced to T_ref,
+        // leaves a tabulated master curve (evaluations of the root searches outside the window
+        // do not count)
+        let table_range = match self.curve.source() {
+            Source::Table(t) => Some(t.log_omega_range()),
+            _ => None,
+        };
         points.par_iter_mut().with_min_len(16).enumerate().try_for_each(|(i, pt)| -> Result<()> {
             let g = group_of[i] as usize;
             let p = at(pressure, i);
+            pt.c.extrapolated = table_range.is_some_and(|(lo, hi)| {
+                let la = groups[g].0.log_at;
+                let a = pt.omega_min.log10() + la;
+                let b = if pt.c.solved { pt.c.omega_max.log10() + la } else { a };
+                a < lo || b > hi
+            });
             if !pt.c.solved {
                 pt.k = f64::NAN;
                 pt.mu_hys = f64::NAN;
@@ -255,8 +267,7 @@ impl FrictionModel {
             }
             let u = if pt.c.confined { 0.0 } else { (self.track.xi_par / pt.c.lambda_min).ln() };
             let integrand = Integrand::new(&self.track, &self.curve, groups[g].0);
-            pt.k = integrand.k(u, tables[g].0.as_deref())?;
-            pt.c.extrapolated |= integrand.extrapolated() || (tables[g].1 && u > 0.0);
+            pt.k = integrand.k(u, tables[g].as_deref())?;
             pt.mu_hys = mu_hys(c_h, pt.penetration, pt.k, p, self.track.xi_par);
             pt.mu_adh = mu_adh(pt.tau, p, pt.c.contact_area);
             Ok(())
