@@ -250,10 +250,10 @@ pub const GW_TREE_SERIES_TOL: f64 = 1e-16;
 
 /// Nodes of the table of ln F_{3/2} that starts the load → gap inversion (Eq. 13); the table
 /// only brackets the root and guesses it, the root itself is polished on the exact F_{3/2}.
-pub const GAP_TABLE_NODES: usize = 1024;
+pub const GAP_TABLE_NODES: usize = 2048;
 
 /// Range of the Gaussian gap table in t: beyond it the bracket is extended.
-pub const GAP_TABLE_GAUSS_RANGE: (f64, f64) = (-12.0, 38.0);
+pub const GAP_TABLE_GAUSS_RANGE: (f64, f64) = (-35.0, 38.0);
 
 /// The empirical and histogram gap tables start this many σ (of the shape) below the lowest
 /// sample or edge.
