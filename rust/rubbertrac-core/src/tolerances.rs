@@ -227,7 +227,10 @@ pub const GW_GAUSS_F1_CLOSED_MAX_T: f64 = 1.0;
 pub const GW_GAUSS_RTOL: f64 = 1e-13;
 
 /// Samples per leaf of the empirical GW multipole tree, summed directly when the gap is near.
-pub const GW_TREE_LEAF: usize = 256;
+/// Measured (2 busy cores, skewed samples): a query costs 1.0 µs for 2·10⁴ samples and 5 µs
+/// for 10⁷ with leaves of 64 (6–7 µs for 2·10⁴ with 256: the direct sums dominate); the
+/// moments then take 2N/64 · 32 doubles (80 MB for 10⁷ samples).
+pub const GW_TREE_LEAF: usize = 64;
 
 /// Normalised moments kept per node of the empirical GW tree (the binomial series' length).
 pub const GW_TREE_MOMENTS: usize = 32;
@@ -237,8 +240,7 @@ pub const GW_TREE_MOMENTS: usize = 32;
 /// at least as 0.4^k (for n = 3/2 its tail after 32 terms is below 3e-17 of the leading
 /// term), and for large n the terms cannot exceed the sum by more than
 /// ((1 + θ)/(1 − θ))^n ≤ 10³ (no cancellation).
-/// Measured (10⁷ samples, 2 busy cores): moments 32 and leaves of 256 build the tree in ~0.3 s;
-/// a query costs ~5 µs.
+/// Measured (10⁷ samples, 2 busy cores): 32 moments build the tree in ~0.3 s.
 pub const GW_TREE_THETA: f64 = 0.4;
 /// See [`GW_TREE_THETA`].
 pub const GW_TREE_THETA_N: f64 = 3.45;
