@@ -16,12 +16,11 @@
 //!   change found from ξ∥ down brackets the root). Brent's method in x.
 //! * A_c/A_0 from Eq. 17 **[reading: both lost symbols are π]**.
 
-use std::cell::Cell;
 use std::f64::consts::PI;
 
 use crate::contact::gap::GapSolver;
 use crate::error::{check_fractal_dimension, check_positive, Error, Result};
-use crate::material::MasterCurve;
+use crate::material::{MasterCurve, Source};
 use crate::numerics::brent_root;
 use crate::readings::{gap_from_summit_gap, sigma_s, EQ13_PREFACTOR, EQ15_PREFACTOR, EQ17_DENOMINATOR};
 use crate::tolerances::{
@@ -114,7 +113,7 @@ pub struct Coupling {
     /// The chain has a solution (false: no root of Eq. 15 above λ_floor, or F_0(t) = 0;
     /// then λ_min, ω_max and A_c/A_0 are NaN).
     pub solved: bool,
-    /// A modulus was taken outside a tabulated master curve.
+    /// The excitation window [ω_min, ω_max], reduced to T_ref, leaves a tabulated master curve.
     pub extrapolated: bool,
 }
 
@@ -169,15 +168,14 @@ pub fn solve_point(
     let nan = f64::NAN;
     if f0 <= 0.0 {
         (c.lambda_min, c.omega_max, c.modulus_max, c.contact_area) = (nan, nan, nan, nan);
+        c.extrapolated = window_outside_table(curve, ex, nan);
         return Ok(c);
     }
     let e = 3.0 * track.d - 6.0;
     let ln_cq = track.ln_eq15_factor() + f0.ln() - ln_f32;
     let ln_g1 = ex.modulus_min.ln();
-    let extrapolated = Cell::new(false);
     let ln_modulus = |x: f64| {
-        let (gp, gpp, out) = curve.moduli_reduced(ex.omega_min * (-x).exp(), ex.log_at);
-        extrapolated.set(extrapolated.get() | out);
+        let (gp, gpp, _) = curve.moduli_reduced(ex.omega_min * (-x).exp(), ex.log_at);
         gp.hypot(gpp).ln()
     };
     let x = if ln_cq >= 0.0 {
@@ -201,14 +199,13 @@ pub fn solve_point(
             flo = h(lo);
         }
         if flo > 0.0 {
-            c.extrapolated |= extrapolated.get();
             (c.lambda_min, c.omega_max, c.modulus_max, c.contact_area) = (nan, nan, nan, nan);
+            c.extrapolated = window_outside_table(curve, ex, nan);
             return Ok(c);
         }
         brent_root(&mut h, (lo, flo), (hi, fhi), CONTACT_XTOL, CONTACT_FTOL, CONTACT_MAX_ITER)?.0
     };
     let ln_g2 = ln_modulus(x);
-    c.extrapolated |= extrapolated.get();
     c.solved = true;
     c.lambda_min = track.xi_par * x.exp();
     c.omega_max = ex.omega_min * (-x).exp();
@@ -222,5 +219,21 @@ pub fn solve_point(
         - track.xi_perp.ln()
         - ln_g2;
     c.contact_area = (ln_a3 / 3.0).exp();
+    c.extrapolated = window_outside_table(curve, ex, c.omega_max);
     Ok(c)
+}
+
+/// Whether the excitation window [ω_min, ω_max] (`omega_max` NaN: ω_min alone), reduced to
+/// T_ref, leaves a tabulated master curve (probes of the root searches outside the window do
+/// not count).
+pub fn window_outside_table(curve: &MasterCurve, ex: &Excitation, omega_max: f64) -> bool {
+    match curve.source() {
+        Source::Table(t) => {
+            let (lo, hi) = t.log_omega_range();
+            let a = ex.omega_min.log10() + ex.log_at;
+            let b = if omega_max.is_finite() { omega_max.log10() + ex.log_at } else { a };
+            a < lo || b > hi
+        }
+        _ => false,
+    }
 }

@@ -11,8 +11,6 @@
 //! the same relative tolerance). Kinks of a tabulated master curve are found by the adaptive
 //! bisection. c_H is a **[reading]** ([`crate::readings::HysteresisPrefactor`]).
 
-use std::cell::Cell;
-
 use crate::contact::coupling::{Excitation, TrackParams};
 use crate::error::{Error, Result};
 use crate::material::MasterCurve;
@@ -25,7 +23,6 @@ pub struct Integrand<'a> {
     ex: Excitation,
     exponent: f64,
     prefactor: f64,
-    extrapolated: Cell<bool>,
 }
 
 impl<'a> Integrand<'a> {
@@ -36,16 +33,12 @@ impl<'a> Integrand<'a> {
             ex,
             exponent: 2.0 * track.d - 5.0,
             prefactor: (3.0 - track.d) * track.xi_perp * track.xi_perp / track.xi_par,
-            extrapolated: Cell::new(false),
         }
     }
 
     #[inline]
     fn value(&self, u: f64) -> f64 {
-        let (_, gpp, out) = self.curve.moduli_reduced(self.ex.omega_min * u.exp(), self.ex.log_at);
-        if out {
-            self.extrapolated.set(true);
-        }
+        let (_, gpp, _) = self.curve.moduli_reduced(self.ex.omega_min * u.exp(), self.ex.log_at);
         (self.exponent * u).exp() * gpp
     }
 
@@ -93,11 +86,6 @@ impl<'a> Integrand<'a> {
         let a = j as f64 * HYSTERESIS_PANEL;
         let rest = if u > a { self.panel(a, u)? } else { 0.0 };
         Ok(self.prefactor * (base + rest))
-    }
-
-    /// Whether any evaluation so far lay outside a tabulated master curve.
-    pub fn extrapolated(&self) -> bool {
-        self.extrapolated.get()
     }
 }
 

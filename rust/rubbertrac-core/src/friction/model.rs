@@ -65,7 +65,7 @@ pub struct FrictionMap {
     pub confined: Vec<bool>,
     /// The chain has a solution.
     pub solved: Vec<bool>,
-    /// A modulus was extrapolated beyond a tabulated master curve.
+    /// The excitation window, reduced to T_ref, leaves a tabulated master curve.
     pub extrapolated: Vec<bool>,
 }
 
@@ -243,22 +243,9 @@ impl FrictionModel {
             .collect::<Result<_>>()?;
         // 4. per point: K, μ
         let c_h = self.prefactor.value();
-        // a point is extrapolated when its excitation window [ω_min, ω_max], reduced to T_ref,
-        // leaves a tabulated master curve (evaluations of the root searches outside the window
-        // do not count)
-        let table_range = match self.curve.source() {
-            Source::Table(t) => Some(t.log_omega_range()),
-            _ => None,
-        };
         points.par_iter_mut().with_min_len(16).enumerate().try_for_each(|(i, pt)| -> Result<()> {
             let g = group_of[i] as usize;
             let p = at(pressure, i);
-            pt.c.extrapolated = table_range.is_some_and(|(lo, hi)| {
-                let la = groups[g].0.log_at;
-                let a = pt.omega_min.log10() + la;
-                let b = if pt.c.solved { pt.c.omega_max.log10() + la } else { a };
-                a < lo || b > hi
-            });
             if !pt.c.solved {
                 pt.k = f64::NAN;
                 pt.mu_hys = f64::NAN;
