@@ -292,3 +292,14 @@ def test_calibrate_imposes_tau_s_at_least_zero() -> None:
     assert cal.tau_s_at_bound and cal.tau_s == 0.0 and cal.b > 0
     h = hyst_only.evaluate(p, v, 20.0).mu_hys / 1.3
     assert cal.b == pytest.approx(float(np.sum(h * mu) / np.sum(h * h)), rel=1e-9)
+
+
+def test_docstring_examples_of_contact_and_friction_run() -> None:
+    import doctest
+
+    import rubbertrac_rs.contact._gw as gw_module
+    import rubbertrac_rs.friction._model as model_module
+
+    for mod in (gw_module, model_module):
+        result = doctest.testmod(mod)
+        assert result.attempted > 0 and result.failed == 0, mod.__name__
