@@ -37,12 +37,16 @@ def test_py_typed_marker_ships() -> None:
 
 
 def test_every_public_name_of_the_submodules_is_exported_at_top_level() -> None:
+    import rubbertrac_rs.contact
+    import rubbertrac_rs.friction
     import rubbertrac_rs.io
     import rubbertrac_rs.material
     import rubbertrac_rs.surface
     import rubbertrac_rs.tire
 
     for mod in (
+        rubbertrac_rs.contact,
+        rubbertrac_rs.friction,
         rubbertrac_rs.io,
         rubbertrac_rs.material,
         rubbertrac_rs.surface,

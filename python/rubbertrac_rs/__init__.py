@@ -19,6 +19,21 @@ from rubbertrac_rs._core import (
 )
 from rubbertrac_rs._data import EXAMPLES, example_path
 from rubbertrac_rs._threads import get_num_threads, set_num_threads
+from rubbertrac_rs.contact import (
+    READINGS,
+    HeightDistribution,
+    gw,
+)
+from rubbertrac_rs.friction import (
+    Calibration,
+    FootprintRegions,
+    FrictionModel,
+    FrictionResult,
+    LoadExponent,
+    TreadDeformation,
+    calibrate,
+    tread_deformation_friction,
+)
 from rubbertrac_rs.io import (
     Scan,
     ScanFormatError,
@@ -75,6 +90,7 @@ from rubbertrac_rs.tire import (
 
 __all__ = [
     "Arrhenius",
+    "Calibration",
     "BrushCurve",
     "BrushPeak",
     "BrushTire",
@@ -83,18 +99,24 @@ __all__ = [
     "DmaData",
     "DmaFormatError",
     "EXAMPLES",
+    "FootprintRegions",
+    "FrictionModel",
+    "FrictionResult",
     "GeneralBrushTire",
     "HeightDifferenceCorrelation",
+    "HeightDistribution",
     "HeightStatistics",
     "InsufficientDataError",
     "IsothermFit",
     "InvalidDataError",
     "InvalidParameterError",
+    "LoadExponent",
     "Kraus",
     "KrausFit",
     "MasterCurve",
     "MasterCurveValues",
     "PowerSpectrum",
+    "READINGS",
     "PronyFit",
     "RubbertracError",
     "Scan",
@@ -105,7 +127,9 @@ __all__ = [
     "SlipShares",
     "Summits",
     "Track",
+    "TreadDeformation",
     "WLF",
+    "calibrate",
     "adhesional_slip",
     "despike",
     "detrend",
@@ -115,6 +139,7 @@ __all__ = [
     "fit_self_affine",
     "fit_self_affine_psd",
     "get_num_threads",
+    "gw",
     "height_difference_correlation",
     "height_distribution",
     "load_dma",
@@ -128,4 +153,5 @@ __all__ = [
     "slip_shares",
     "summits",
     "synthesize_profile",
+    "tread_deformation_friction",
 ]

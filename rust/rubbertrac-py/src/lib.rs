@@ -7,6 +7,7 @@
 use pyo3::prelude::*;
 
 mod arrays;
+mod contact;
 mod errors;
 mod material;
 mod material_fit;
@@ -32,6 +33,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     surface::register(m)?;
     material::register(m)?;
+    contact::register(m)?;
     material_fit::register(m)?;
     tire::register(m)?;
     Ok(())
