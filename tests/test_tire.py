@@ -409,3 +409,28 @@ def test_docstring_examples_run() -> None:
     for mod in (rubbertrac_rs.tire._brush, rubbertrac_rs.tire._general):
         r = doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert r.failed == 0 and r.attempted > 0, mod.__name__
+
+
+@pytest.mark.parametrize("beyond", [1.0, 2.0, 10.0])
+def test_general_law_from_a_table_reaching_beyond_p_m_is_the_power_law(beyond: float) -> None:
+    # the static law is scaled by μ(p_m): a table (or grid) that goes past p_m must not shift
+    # it (a review found 3 % at 2 p_m and 16 % at 10 p_m before the nodes were cut at p_m)
+    tire = rt.BrushTire(4000.0, 0.15, 0.2, 3e7, mu0=1.0, mu_s=1.2, n=0.2)
+    p = tire.p_m * np.geomspace(1e-6, beyond, 400)
+    law = (p, (p / tire.p_m) ** -0.2)
+    gen = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=law, mu_s=1.2)
+    s = np.array([1e-4, 0.02, 0.1, 0.5, 1.0])
+    np.testing.assert_allclose(gen.curve(s).mu, tire.curve(s).mu, rtol=1e-9)
+    grid = tire.p_m * np.geomspace(1e-6, beyond, 300)
+    fn = rt.GeneralBrushTire(
+        4000.0, 0.15, 0.2, 3e7, mu=lambda q: (q / tire.p_m) ** -0.2, mu_s=1.2, pressure_grid=grid
+    )
+    np.testing.assert_allclose(fn.curve(s).mu, tire.curve(s).mu, rtol=1e-9)
+
+
+def test_general_law_whose_sliding_force_diverges_is_refused() -> None:
+    pm = 1.5 * 4000.0 / (0.2 * 0.15)
+    p = pm * np.geomspace(1e-3, 1.0, 100)
+    gen = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(p, (p / pm) ** -2.0), mu_s=1.2)
+    with pytest.raises(rt.InvalidDataError, match="exponent"):
+        gen.curve([0.5])

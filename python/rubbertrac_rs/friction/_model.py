@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -16,6 +16,14 @@ from rubbertrac_rs._validation import as_float_array, finite, positive
 from rubbertrac_rs.contact._gw import HeightDistribution
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.surface._track import Track
+
+if TYPE_CHECKING:
+    from rubbertrac_rs.tire._general import GeneralBrushTire
+
+#: [reading] FrictionModel.tire: sliding velocities below this (m/s) are taken at it.
+TIRE_MIN_SLIDING_VELOCITY = 1e-4
+#: [reading] FrictionModel.tire: decades of pressure below p_m at which μ_k is sampled.
+TIRE_PRESSURE_DECADES = 3.0
 
 __all__ = [
     "FootprintRegions",
@@ -424,6 +432,98 @@ class FrictionModel:
             pressures=p,
             mu=np.asarray(r.mu),
             rms_log_residual=float(np.sqrt(np.mean(resid**2))),
+        )
+
+    def tire(
+        self,
+        load: float,
+        contact_length: float,
+        width: float,
+        kx: float,
+        *,
+        mu_s: float,
+        vehicle_speed: float,
+        temperature: float,
+        min_velocity: float = TIRE_MIN_SLIDING_VELOCITY,
+        pressure_decades: float = TIRE_PRESSURE_DECADES,
+    ) -> GeneralBrushTire:
+        """A brush tire (Sect. 4) whose local friction is this model's μ_k(σ0, v_s, T).
+
+        The hand-over of MODEL.md §6 "beyond the paper": the tire's pressure p(x) and the
+        sliding velocity v_s = S v_x of each slip go into :meth:`evaluate` at ``temperature``,
+        so μ–slip curves come from the compound and the track and depend on the vehicle
+        speed (the paper's Fig. 2). The law is sampled once per call of the tire, vectorised
+        (:class:`GeneralBrushTire`).
+
+        **[reading]** Two limits of the friction model are bridged, both named here:
+        v_s below ``min_velocity`` (m/s; at S → 0 the slip velocity vanishes, where Eq. 11
+        has no excitation) is taken at ``min_velocity``; pressures are sampled from
+        p_m·10^(−pressure_decades) to p_m and continued below as the power law of the lowest
+        decade (the tire's own rule), since near the patch edges p → 0 where the contact
+        mechanics has no solution. Both matter only where the patch carries almost no load.
+
+        Parameters
+        ----------
+        load, contact_length, width, kx : float
+            F_z (N), l (m), w (m), k_x (N/m³), as :class:`BrushTire`.
+        mu_s : float
+            Static coefficient at p_m, > 0 (the static law is μ_s μ_k(p, v)/μ_k(p_m, v), the
+            reading of :func:`static_law`).
+        vehicle_speed : float
+            v_x in m/s, > 0.
+        temperature : float
+            °C, admissible for the compound.
+        min_velocity : float
+            Floor of the sliding velocity passed to the model, m/s, > 0.
+        pressure_decades : float
+            Decades below p_m sampled, in (0, 6].
+
+        Returns
+        -------
+        GeneralBrushTire
+
+        Raises
+        ------
+        InvalidParameterError
+            A parameter outside its domain.
+        InvalidDataError
+            The friction model has no solution at some sampled (p, v) (the message names it).
+        """
+        from rubbertrac_rs.tire._general import GeneralBrushTire
+
+        vmin = positive("min_velocity", min_velocity)
+        dec = positive("pressure_decades", pressure_decades)
+        if dec > 6.0:
+            raise InvalidParameterError(f"pressure_decades must be in (0, 6], got {dec}")
+        t = finite("temperature", temperature)
+        pm = (
+            1.5
+            * positive("load", load)
+            / (positive("width", width) * positive("contact_length", contact_length))
+        )
+        k = max(int(math.ceil(dec * 40)), 2)
+        grid = pm * 10.0 ** (np.linspace(-dec, 0.0, k + 1))
+        grid[-1] = pm
+
+        def law(p: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
+            r = self.evaluate(p, np.maximum(v, vmin), t)
+            if not np.all(r.solved):
+                i = int(np.flatnonzero(~np.asarray(r.solved).ravel())[0])
+                raise InvalidDataError(
+                    f"the friction model has no solution at p = {np.ravel(p)[i]:.4g} Pa, "
+                    f"v = {max(float(np.ravel(v)[i]), vmin):.4g} m/s, T = {t} °C"
+                )
+            return np.asarray(r.mu)
+
+        return GeneralBrushTire(
+            load,
+            contact_length,
+            width,
+            kx,
+            mu=law,
+            mu_s=mu_s,
+            vehicle_speed=vehicle_speed,
+            pressure_grid=grid,
         )
 
     def footprint_regions(

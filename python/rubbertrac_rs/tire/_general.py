@@ -48,6 +48,20 @@ def static_law(mu_kinetic: NDArray[np.float64], mu_s: float) -> NDArray[np.float
     return mu_s * mu_kinetic / mu_kinetic[..., -1:]
 
 
+def _check_end_slope(ln_p: NDArray[np.float64], ln_mu: NDArray[np.float64]) -> None:
+    """Refuses a law that falls as p^(−e), e ≥ 1, over its lowest nodes: below them it is
+    continued as that power law, and the sliding stress μ p ∝ p^(1−e) would make the patch
+    edges carry an unbounded share of the force (the power-law path refuses n ≥ 1 alike)."""
+    slope = (ln_mu[..., 1] - ln_mu[..., 0]) / (ln_p[1] - ln_p[0])
+    bad = np.asarray(slope <= -1.0)
+    if bad.any():
+        worst = float(np.min(slope))
+        raise InvalidDataError(
+            f"mu: the law falls as p^({worst:.3g}) at its lowest pressures; its continuation "
+            "below them needs an exponent > −1 (the sliding force would not be finite)"
+        )
+
+
 def _checked_values(name: str, values: Any, shape: tuple[int, ...], where: str) -> NDArray[Any]:
     try:
         arr = np.broadcast_to(np.asarray(values, dtype=np.float64), shape)
@@ -81,7 +95,8 @@ class GeneralBrushTire:
         The local kinetic friction coefficient:
 
         * a table ``(pressure, mu)``: pressures in Pa, strictly increasing, finite, > 0,
-          reaching at least p_m; μ finite and > 0. Used at its own nodes.
+          reaching at least p_m; μ finite and > 0. Used at its own nodes up to p_m (beyond it
+          dropped, μ(p_m) interpolated linearly in log–log).
         * a callable ``mu(pressure)`` (``vehicle_speed`` None), or ``mu(pressure, velocity)``
           (``vehicle_speed`` given): called with float64 arrays of equal shape — pressure in Pa,
           velocity the sliding velocity v_s = S v_x in m/s, one row per slip — and returning an
@@ -96,8 +111,9 @@ class GeneralBrushTire:
         v_x in m/s, > 0, for a velocity-dependent callable; None for μ(p).
     pressure_grid : array_like or None
         The nodes at which a callable is sampled (Pa, strictly increasing, > 0, reaching p_m;
-        values above p_m are not needed). Default: ``PRESSURE_POINTS_PER_DECADE`` log-spaced
-        nodes per decade over ``PRESSURE_DECADES`` decades below p_m.
+        nodes above p_m are dropped and p_m itself is added). Default:
+        ``PRESSURE_POINTS_PER_DECADE`` log-spaced nodes per decade over ``PRESSURE_DECADES``
+        decades below p_m.
 
     Attributes
     ----------
@@ -164,7 +180,7 @@ class GeneralBrushTire:
                 grid = pm * 10.0 ** (np.arange(-k, 1) / PRESSURE_POINTS_PER_DECADE)
                 grid[-1] = pm
             else:
-                grid = self._pressures("pressure_grid", pressure_grid)
+                grid, _ = self._end_at_p_m(self._pressures("pressure_grid", pressure_grid))
             self._p = grid
             self._table: NDArray[np.float64] | None = None
             if self.vehicle_speed is None:
@@ -190,7 +206,9 @@ class GeneralBrushTire:
             m = as_float_array("mu", m_raw, ndim=(1,))
             if m.shape != self._p.shape:
                 raise InvalidDataError(f"mu: {m.size} values for {self._p.size} pressures")
-            self._table = np.ascontiguousarray(_checked_values("mu", m, m.shape, "table"))
+            m = _checked_values("mu", m, m.shape, "table")
+            self._p, m = self._end_at_p_m(self._p, m)
+            self._table = np.ascontiguousarray(m)
         self._ln_p = np.log(self._p)
 
     @property
@@ -209,6 +227,22 @@ class GeneralBrushTire:
         pressure dependence."""
         s = self.critical_adhesional_slip
         return s / (1.0 + s)
+
+    def _end_at_p_m(
+        self, p: NDArray[np.float64], mu: NDArray[np.float64] | None = None
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+        """Nodes (and values) ending exactly at p_m, where :func:`static_law` takes the last
+        column as μ(p_m): nodes beyond p_m are dropped (the patch never sees them) and p_m is
+        appended, its μ interpolated linearly in log–log between its neighbours."""
+        pm = self.p_m
+        keep = p < pm * (1 - 1e-12)
+        if keep.all() and abs(p[-1] - pm) <= 1e-12 * pm:
+            return p, mu
+        q = np.append(p[keep], pm)
+        if mu is None:
+            return q, None
+        m_pm = float(np.exp(np.interp(np.log(pm), np.log(p), np.log(mu))))
+        return q, np.append(mu[keep], m_pm)
 
     def _pressures(self, name: str, value: ArrayLike) -> NDArray[np.float64]:
         p = as_float_array(name, value, ndim=(1,))
@@ -236,6 +270,7 @@ class GeneralBrushTire:
         g = (self.load, self.contact_length, self.width, self.kx)
         if self._table is not None:
             lk = np.log(self._table)
+            _check_end_slope(self._ln_p, lk)
             ls = np.log(static_law(self._table, self.mu_s))
             return tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, 1, flat))
         assert self._func is not None and self.vehicle_speed is not None
@@ -251,6 +286,7 @@ class GeneralBrushTire:
             pp = np.ascontiguousarray(np.broadcast_to(self._p, shape))
             vv = np.ascontiguousarray(np.broadcast_to(v[:, None], shape))
             vals = _checked_values("mu", self._func(pp, vv), shape, "(slip, pressure)")
+            _check_end_slope(self._ln_p, np.log(vals))
             lk = np.ascontiguousarray(np.log(vals)).reshape(-1)
             ls = np.ascontiguousarray(np.log(static_law(vals, self.mu_s))).reshape(-1)
             parts.append(tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, s.size, s)))
