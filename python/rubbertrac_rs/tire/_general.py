@@ -207,8 +207,8 @@ class GeneralBrushTire:
             if m.shape != self._p.shape:
                 raise InvalidDataError(f"mu: {m.size} values for {self._p.size} pressures")
             m = _checked_values("mu", m, m.shape, "table")
-            self._p, m = self._end_at_p_m(self._p, m)
-            self._table = np.ascontiguousarray(m)
+            self._p, m_end = self._end_at_p_m(self._p, m)
+            self._table = np.ascontiguousarray(m_end)
         self._ln_p = np.log(self._p)
 
     @property
