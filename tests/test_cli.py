@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import rubbertrac_rs as rt
 from rubbertrac_rs.__main__ import main
@@ -155,3 +156,16 @@ def test_module_help_runs_in_a_subprocess() -> None:
     for option in ("--no-plot", "--json", "--nperseg", "--max-gap", "--dx", "--out"):
         assert option in proc.stdout
     assert proc.stdout.startswith("usage: rubbertrac analyse")
+
+
+def test_analyse_default_runs_friction_and_the_tire_on_the_built_in_compound(default_run) -> None:
+    code, out, _ = default_run
+    assert code == 0
+    assert "representative E-SBR compound (built in, not a measurement)" in out
+    f = _json_tail(out)["friction"]
+    mu = np.array(f["mu"])
+    # μ_k = μ_hys + μ_adh (Eq. 10) at every velocity, all of a rubber's magnitude
+    np.testing.assert_allclose(mu, np.array(f["mu_hys"]) + np.array(f["mu_adh"]), rtol=1e-12)
+    assert np.all((mu > 0.01) & (mu < 3.0))
+    tire = f["tire"]
+    assert 0.0 < tire["peak_slip"] <= 1.0 and tire["peak_mu"] >= tire["locked_mu"] > 0.0

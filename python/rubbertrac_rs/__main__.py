@@ -104,6 +104,9 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
         "heights": {"sigma": stats.sigma, "skewness": stats.skewness, "kurtosis": stats.kurtosis},
         "summits": {"count": int(summ.count), "scale": summ.scale, "shift": summ.shift},
     }
+    friction = None if args.no_friction else _friction(track, args)
+    if friction is not None:
+        result["friction"] = friction["json"]
     if not args.no_plot:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -111,7 +114,96 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
         _plot(hdc, fit, psd, fit_psd, png, title=path.name)
         print(f"plot      {png}")
         result["plot"] = str(png)
+        if friction is not None:
+            png_f = out / f"{path.stem}-friction.png"
+            _plot_friction(friction, png_f, title=path.name)
+            print(f"plot      {png_f}")
+            result["friction_plot"] = str(png_f)
     return result
+
+
+#: The tire of the demo: F_z = 4 kN, l = 15 cm, w = 20 cm, k_x = 3e7 N/m³ (a passenger tire).
+DEMO_TIRE = (4000.0, 0.15, 0.2, 3e7)
+#: Static over kinetic friction at p_m for the demo tire (γ of Sect. 4).
+DEMO_GAMMA = 1.2
+
+
+def _friction(track: Any, args: argparse.Namespace) -> dict[str, Any]:
+    """Friction of the built-in compound on the analysed track (Eqs. 10–17) and the brush
+    tire's μ–slip curve from it (Sect. 4)."""
+    mat = rt.representative_compound()
+    model = rt.FrictionModel(track, mat, tau_s=args.tau_s)
+    T, p0 = args.temperature, args.pressure
+    v = np.logspace(-4, 1, 31)
+    r = model.evaluate(p0, v, T)
+    print(
+        f"friction  representative E-SBR compound (built in, not a measurement) on this track: "
+        f"σ0 = {p0 / 1e6:g} MPa, T = {T:g} °C, τ_s = {args.tau_s / 1e6:g} MPa"
+    )
+    print("          v (m/s)   μ_k     μ_hys   μ_adh   λ_min (µm)  window (decades)")
+    for i in range(0, v.size, 5):
+        print(
+            f"          {v[i]:8.4f}  {r.mu[i]:.4f}  {r.mu_hys[i]:.4f}  {r.mu_adh[i]:.4f}  "
+            f"{r.lambda_min[i] * 1e6:10.2f}  {np.log10(r.omega_max[i] / r.omega_min[i]):6.2f}"
+        )
+    le = model.load_exponent(np.geomspace(0.05e6, 0.6e6, 8), 1.0, T)
+    print(
+        f"          load exponent at 1 m/s: μ = μ_0 (σ0/p_m)^(−n), μ_0 = {le.mu_0:.4f}, "
+        f"n = {le.n:.4f}, p_m = {le.reference_pressure / 1e6:g} MPa"
+    )
+    pm = 1.5 * DEMO_TIRE[0] / (DEMO_TIRE[1] * DEMO_TIRE[2])
+    mu_pm = float(model.evaluate(pm, args.vehicle_speed, T).mu)
+    tire = model.tire(
+        *DEMO_TIRE, mu_s=DEMO_GAMMA * mu_pm, vehicle_speed=args.vehicle_speed, temperature=T
+    )
+    slips = np.linspace(0.0, 1.0, 201)
+    curve = tire.curve(slips)
+    peak = tire.peak()
+    print(
+        f"tire      brush model, F_z = {DEMO_TIRE[0]:g} N, v_x = {args.vehicle_speed:g} m/s, "
+        f"μ_s = {DEMO_GAMMA:g} μ_k(p_m): μ_max = {peak.mu:.4f} at S = {peak.slip:.4f}, "
+        f"locked wheel μ = {curve.mu[-1]:.4f}"
+    )
+    js = {
+        "temperature": T,
+        "pressure": p0,
+        "tau_s": args.tau_s,
+        "velocity": v.tolist(),
+        "mu": np.asarray(r.mu).tolist(),
+        "mu_hys": np.asarray(r.mu_hys).tolist(),
+        "mu_adh": np.asarray(r.mu_adh).tolist(),
+        "load_exponent": {"mu_0": le.mu_0, "n": le.n, "reference_pressure": le.reference_pressure},
+        "tire": {"peak_mu": peak.mu, "peak_slip": peak.slip, "locked_mu": float(curve.mu[-1])},
+    }
+    return {"json": js, "v": v, "r": r, "slips": slips, "curve": curve, "peak": peak}
+
+
+def _plot_friction(f: dict[str, Any], png: Path, *, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    r = f["r"]
+    a.semilogx(f["v"], r.mu, "k-", label="μ_k (Eq. 10)")
+    a.semilogx(f["v"], r.mu_hys, "C0--", label="μ_hys (Eq. 11)")
+    a.semilogx(f["v"], r.mu_adh, "C1:", label="μ_adh (Eq. 16)")
+    a.set_xlabel("sliding velocity v (m/s)")
+    a.set_ylabel("friction coefficient")
+    a.set_title("representative E-SBR on the track")
+    a.legend()
+    c = f["curve"]
+    b.plot(f["slips"], c.mu, "k-", label="μ = F_x/F_z")
+    b.plot(f["slips"], c.adhesion_ratio, "C2--", label="α_a (stick share)")
+    b.plot([f["peak"].slip], [f["peak"].mu], "ro")
+    b.set_xlabel("slip S")
+    b.set_title("brush tire (Sect. 4) with μ_k(p, v_s)")
+    b.legend()
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
 
 
 def _psd_cross_check(z: Any, dx: float, nperseg: int, max_gap: int) -> tuple[Any, Any, str | None]:
@@ -206,6 +298,24 @@ def main(argv: list[str] | None = None) -> int:
         "with a longer one (default: 200, 7.5 mm at CAPTIF, whose profiles have a gap "
         "longer than 8 samples every ~450 samples, so that the library default leaves "
         "no clean segment of useful length)",
+    )
+    an.add_argument(
+        "--temperature", type=float, default=20.0, help="friction: temperature, °C (default 20)"
+    )
+    an.add_argument(
+        "--pressure",
+        type=float,
+        default=3e5,
+        help="friction: nominal pressure, Pa (default 0.3 MPa)",
+    )
+    an.add_argument(
+        "--tau-s", type=float, default=1e6, help="friction: interfacial shear strength τ_s, Pa"
+    )
+    an.add_argument(
+        "--vehicle-speed", type=float, default=20.0, help="tire: vehicle speed v_x, m/s"
+    )
+    an.add_argument(
+        "--no-friction", action="store_true", help="surface statistics only (no friction, tire)"
     )
     an.add_argument("--out", default="out", help="folder for the plot (default: out/)")
     an.add_argument("--no-plot", action="store_true", help="do not write the plot")

@@ -458,9 +458,10 @@ class FrictionModel:
         **[reading]** Two limits of the friction model are bridged, both named here:
         v_s below ``min_velocity`` (m/s; at S → 0 the slip velocity vanishes, where Eq. 11
         has no excitation) is taken at ``min_velocity``; pressures are sampled from
-        p_m·10^(−pressure_decades) to p_m and continued below as the power law of the lowest
-        decade (the tire's own rule), since near the patch edges p → 0 where the contact
-        mechanics has no solution. Both matter only where the patch carries almost no load.
+        p_m·10^(−pressure_decades) (or from the lowest pressure at which the contact has a
+        solution, if higher, but at most p_m/10) to p_m and continued below as the power law
+        of the lowest nodes (the tire's own rule), since near the patch edges p → 0 where the
+        contact mechanics has no solution. Both matter only where the patch carries almost no load.
 
         Parameters
         ----------
@@ -504,6 +505,22 @@ class FrictionModel:
         k = max(int(math.ceil(dec * 40)), 2)
         grid = pm * 10.0 ** (np.linspace(-dec, 0.0, k + 1))
         grid[-1] = pm
+        # At the lowest pressures the contact can have no solution (an empirical φ ends at
+        # its highest sample: F_0 = 0 beyond it): start the grid where the model solves at
+        # both ends of the velocity range, at least a decade below p_m.
+        vx = positive("vehicle_speed", vehicle_speed)
+        ok = np.ones(grid.size, bool)
+        for vv in (vmin, max(vx, vmin)):
+            ok &= np.asarray(self.evaluate(grid, vv, t).solved)
+        bad = np.flatnonzero(~ok)
+        first = 0 if bad.size == 0 else int(bad[-1]) + 1
+        if first >= grid.size or grid[first] > 0.1 * pm:
+            p_lo = grid[min(first, grid.size - 1)]
+            raise InvalidDataError(
+                f"the friction model has no solution below {p_lo:.4g} Pa at T = {t} °C: the "
+                f"tire needs μ_k down to p_m/10 = {0.1 * pm:.4g} Pa"
+            )
+        grid = grid[first:]
 
         def law(p: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
             r = self.evaluate(p, np.maximum(v, vmin), t)
