@@ -434,3 +434,16 @@ def test_general_law_whose_sliding_force_diverges_is_refused() -> None:
     gen = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(p, (p / pm) ** -2.0), mu_s=1.2)
     with pytest.raises(rt.InvalidDataError, match="exponent"):
         gen.curve([0.5])
+
+
+def test_brush_tire_is_immutable_and_pickles() -> None:
+    import pickle
+
+    t = rt.BrushTire(4000.0, 0.15, 0.2, 3e7, mu0=1.0, mu_s=1.2, n=0.2)
+    with pytest.raises(AttributeError, match="immutable"):
+        t.n = 0.5  # type: ignore[misc]
+    back = pickle.loads(pickle.dumps(t))
+    s = np.linspace(0.0, 1.0, 11)
+    np.testing.assert_array_equal(back.curve(s).mu, t.curve(s).mu)
+    with pytest.raises(rt.InvalidParameterError, match="gamma"):
+        rt.BrushTire(4000.0, 0.15, 0.2, 3e7, mu0=1e-300, mu_s=1e300)

@@ -10,6 +10,7 @@ n > 0 the patch never slides entirely before the wheel locks (the paper's main r
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -113,7 +114,9 @@ class BrushTire:
     mu0 : float
         Kinetic friction coefficient μ_0 at the peak pressure p = p_m (Eq. 22), > 0.
     mu_s : float
-        Static friction coefficient μ_s (at p = p_m), > 0; γ = μ_s/μ_0.
+        Static friction coefficient μ_s (at p = p_m), > 0; γ = μ_s/μ_0. γ < 1 is allowed
+        but unusual: the kinetic stress behind the breakaway point then exceeds the static
+        limit before it, and the peak of μ(S) is at S = 1.
     n : float
         Load exponent of μ_k = μ_0 (p/p_m)^(−n), 0 ≤ n < 1 (n = 0: Amontons; n = 1/3:
         Hertzian asperities).
@@ -157,7 +160,19 @@ class BrushTire:
     1.0634
     """
 
-    __slots__ = ("_kernel", "contact_length", "kx", "load", "mu0", "mu_s", "n", "width")
+    _kernel: _core.BrushTireKernel
+
+    __slots__ = (
+        "_frozen",
+        "_kernel",
+        "contact_length",
+        "kx",
+        "load",
+        "mu0",
+        "mu_s",
+        "n",
+        "width",
+    )
 
     def __init__(
         self,
@@ -179,8 +194,30 @@ class BrushTire:
         self.n = finite("n", n)
         if not 0.0 <= self.n < 1.0:
             raise InvalidParameterError(f"n must be in [0, 1), got {self.n}")
-        self._kernel = _core.BrushTireKernel(
-            self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n
+        if not math.isfinite(self.mu_s / self.mu0):
+            raise InvalidParameterError(
+                f"mu_s/mu0 = {self.mu_s}/{self.mu0} overflows: gamma must be finite"
+            )
+        object.__setattr__(
+            self,
+            "_kernel",
+            _core.BrushTireKernel(
+                self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n
+            ),
+        )
+        object.__setattr__(self, "_frozen", True)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        # The kernel is built from the parameters once: changing one afterwards would leave
+        # curve() computing the old tire. Build a new BrushTire instead.
+        if getattr(self, "_frozen", False):
+            raise AttributeError(f"BrushTire is immutable: cannot set {name!r}")
+        object.__setattr__(self, name, value)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (
+            _brush_tire,
+            (self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n),
         )
 
     def __repr__(self) -> str:
@@ -259,3 +296,10 @@ class BrushTire:
         """
         s, mu, aa, as_, interior, crit = self._kernel.peak()
         return BrushPeak(s, mu, mu * self.load, aa, as_, interior, crit)
+
+
+def _brush_tire(
+    load: float, contact_length: float, width: float, kx: float, mu0: float, mu_s: float, n: float
+) -> BrushTire:
+    """A BrushTire from its parameters (unpickling)."""
+    return BrushTire(load, contact_length, width, kx, mu0=mu0, mu_s=mu_s, n=n)
