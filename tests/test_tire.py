@@ -447,3 +447,11 @@ def test_brush_tire_is_immutable_and_pickles() -> None:
     np.testing.assert_array_equal(back.curve(s).mu, t.curve(s).mu)
     with pytest.raises(rt.InvalidParameterError, match="gamma"):
         rt.BrushTire(4000.0, 0.15, 0.2, 3e7, mu0=1e-300, mu_s=1e300)
+
+
+def test_general_brush_tire_is_immutable() -> None:
+    pm = 1.5 * 4000.0 / (0.2 * 0.15)
+    p = pm * np.geomspace(1e-3, 1.0, 50)
+    g = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(p, (p / pm) ** -0.2), mu_s=1.2)
+    with pytest.raises(AttributeError, match="immutable"):
+        g.load = 8000.0  # type: ignore[misc]

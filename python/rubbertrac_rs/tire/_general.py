@@ -210,6 +210,14 @@ class GeneralBrushTire:
             self._p, m_end = self._end_at_p_m(self._p, m)
             self._table = np.ascontiguousarray(m_end)
         self._ln_p = np.log(self._p)
+        self._frozen = True
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        # Derived quantities (p_m, the sampled nodes) are fixed at construction: changing a
+        # parameter afterwards would leave them stale. Build a new tire instead.
+        if getattr(self, "_frozen", False):
+            raise AttributeError(f"GeneralBrushTire is immutable: cannot set {name!r}")
+        object.__setattr__(self, name, value)
 
     @property
     def C_s(self) -> float:  # noqa: N802 - the paper's symbol
