@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -252,13 +251,24 @@ def test_tread_deformation_reproduces_the_paper_example() -> None:
     np.testing.assert_allclose(r2.mu_d, np.array([0.25, 1.0]) * r2.mu_d[1], rtol=1e-14)
 
 
-def test_evaluation_is_not_slow_for_a_moderate_map() -> None:
-    # a smoke check of the parallel path (timing claims live in benches/bench_friction.py)
+def test_a_moderate_map_runs_the_parallel_path() -> None:
+    # a smoke check of the parallel path (timing lives in benches/bench_friction.py only)
     model = rt.FrictionModel(TRACKS["gaussian"], SBR, tau_s=1e6)
-    t = time.perf_counter()
     r = model.evaluate(np.logspace(4, 6, 100)[:, None], np.logspace(-3, 1, 100), 20.0)
     assert r.mu.shape == (100, 100) and np.all(np.isfinite(r.mu))
-    assert time.perf_counter() - t < 60
+
+
+def test_full_contact_is_reported_unsolved_not_as_numbers() -> None:
+    # Eq. 17 grows without bound far below the heights: A_c/A_0 >= 1 is outside the model
+    model = rt.FrictionModel(rt.Track(2.35, 1.18e-3, 4.2e-3), SBR, tau_s=1e6)
+    r = model.evaluate(np.array([3e5, 1e10, 1e15]), 1.0, 20.0)
+    assert r.solved.tolist() == [True, False, False]
+    assert np.all(np.isnan(r.mu[1:])) and np.all(np.isnan(r.contact_area[1:]))
+    assert 0 < r.contact_area[0] < 1
+    solved = r.solved
+    flat = rt.FrictionModel(rt.Track(2.35, 1e-3, 1.0), SBR, tau_s=1e6).evaluate(3e5, 1.0, 20.0)
+    assert not flat.solved and np.isnan(flat.mu)
+    assert solved.dtype == bool
 
 
 def test_calibrate_recovers_b_and_tau_s_from_synthetic_measurements() -> None:

@@ -185,3 +185,27 @@ def test_f_is_exact_where_it_is_tiny_and_zero_above_an_empirical_top() -> None:
     assert rt.gw(1.5, 2.0, d) == 0.0
     assert rt.gw(1.5, 2.0 - 1e-12, d) == pytest.approx((1e-12) ** 1.5 / 3, rel=1e-3)
     assert math.isfinite(rt.gw(1.5, 40.0, G)) and rt.gw(1.5, 40.0, G) >= 0.0
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0, 1.5, 2.3])
+@pytest.mark.parametrize("t", [-31.0, -1e3, -1e8, -1e20, -1e100])
+def test_gaussian_far_below_the_heights_is_the_moment_series(n: float, t: float) -> None:
+    # F_n(t) = E[(z − t)^n] up to a tail below 1e-190: u^n (1 + C(n,2)/u² + 3 C(n,4)/u⁴ + …)
+    # (the quadrature in w used to cancel there: 4e-13 at t = −1e4, 2.6e-9 at −1e8, a hang
+    # below −1e160)
+    u = -t
+    if u < 100:  # the series' u^-6 term still counts at t = −31: mpmath quadrature instead
+        mp.mp.dps = 30
+        ref = float(
+            mp.quad(lambda z: (z - t) ** n * mp.npdf(z), [t, t / 2, 0, mp.inf], maxdegree=10)
+        )
+    else:  # three terms: the next is below 1e-24 relatively
+        w = (1 / u) / u
+        ref = u**n * (1 + n * (n - 1) / 2 * w + n * (n - 1) * (n - 2) * (n - 3) / 8 * w * w)
+    assert rt.gw(n, t, rt.HeightDistribution.gaussian()) == pytest.approx(ref, rel=1e-13)
+
+
+def test_gw_beyond_float64_is_refused() -> None:
+    with pytest.raises(rt.InvalidDataError, match="range of float64"):
+        rt.gw(1.5, -1e300, rt.HeightDistribution.gaussian())
+    assert rt.gw(1.0, -1e300, rt.HeightDistribution.gaussian()) == pytest.approx(1e300)

@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InvalidParameterError
+from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._validation import as_float_array, finite, positive
 
 if TYPE_CHECKING:
@@ -165,8 +165,10 @@ def gw(n: float, t: ArrayLike, distribution: HeightDistribution) -> Any:
 
     Exact evaluators per shape (MODEL.md §2; details in ``rust/rubbertrac-core/src/contact/gw.rs``):
 
-    * Gaussian: F_0 = ½ erfc(t/√2) and F_1 = φ(t) − t F_0 (t ≤ 1) in closed form; every other
-      case by adaptive Gauss–Kronrod quadrature of 2 ∫_0^∞ w^(2n+1) φ(t + w²) dw (z = t + w²,
+    * Gaussian: F_0 = ½ erfc(t/√2) and F_1 = φ(t) − t F_0 (t ≤ 1) in closed form; far below
+      the heights (t < −30) the moment series u^n Σ C(n, 2j)(2j − 1)!! u^(−2j), u = −t (the
+      tail of φ below t is then < 1e-190 relatively); every other case by adaptive
+      Gauss–Kronrod quadrature of 2 ∫_0^∞ w^(2n+1) φ(t + w²) dw (z = t + w²,
       an entire integrand for half-integer n) in the log domain. Relative accuracy ≤ 1e-12
       where F_n > 1e-300 (tested against mpmath at 40 digits).
     * Empirical: F_n(t) = Σ max(z_i − t, 0)^n / N: n = 0 by binary search, n = 1 by
@@ -194,7 +196,7 @@ def gw(n: float, t: ArrayLike, distribution: HeightDistribution) -> Any:
     InvalidParameterError
         ``n`` not finite or < 0; ``distribution`` not a HeightDistribution.
     InvalidDataError
-        Non-finite or non-numeric ``t``.
+        Non-finite or non-numeric ``t``; a value of F_n beyond the range of float64.
 
     Examples
     --------
@@ -214,4 +216,11 @@ def gw(n: float, t: ArrayLike, distribution: HeightDistribution) -> Any:
     if arr.size == 0:
         return np.empty(shape)
     out = _core.gw(order, arr.reshape(-1), distribution._kernel).reshape(shape)
+    bad = ~np.isfinite(out)
+    if bad.any():
+        i = int(np.flatnonzero(bad.ravel())[0])
+        raise InvalidDataError(
+            f"t: F_{order:g}(t) at t = {arr.reshape(-1)[i]!r} (index {i}) is "
+            f"{out.ravel()[i]!r}: beyond the range of float64"
+        )
     return float(out) if shape == () else out

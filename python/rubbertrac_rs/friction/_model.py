@@ -20,6 +20,9 @@ from rubbertrac_rs.surface._track import Track
 if TYPE_CHECKING:
     from rubbertrac_rs.tire._general import GeneralBrushTire
 
+#: A_c/A_0 at or above this is full contact, where Eq. 17 (a partial-contact law) no longer
+#: holds: such points are reported unsolved (NaN) by FrictionModel.evaluate.
+CONTACT_AREA_MAX = 1.0
 #: [reading] FrictionModel.tire: sliding velocities below this (m/s) are taken at it.
 TIRE_MIN_SLIDING_VELOCITY = 1e-4
 #: [reading] FrictionModel.tire: decades of pressure below p_m at which μ_k is sampled.
@@ -85,6 +88,9 @@ class FrictionResult:
     solved : ndarray of bool
         False where the chain has no solution (no root of Eq. 15 down to 10⁻¹² ξ∥, or no
         height of φ above the gap: F_0(t) = 0); there λ_min, ω_max, A_c/A_0 and μ are NaN.
+        Also False, with every number NaN, where Eq. 17 gives A_c/A_0 ≥ 1 (full contact, far
+        below the heights: outside the partial-contact model; e.g. 10⁸ Pa on the paper's
+        asphalt).
     extrapolated : ndarray of bool
         The excitation window [ω_min, ω_max], reduced to T_ref (ω a_T), leaves a tabulated
         master curve built with ``extrapolate=True`` (its moduli there are the end-slope
@@ -340,6 +346,19 @@ class FrictionModel:
         if self._tau_callable is not None:
             tau_points = self._sample_tau(flat[1])
         out = self._kernel.evaluate(flat[0], flat[1], flat[2], tau_points)
+        # Eq. 17 is unbounded as the gap falls far below the heights: A_c/A_0 >= 1 is full
+        # contact, outside the model (the gap, λ_min, μ_adh there are not physical). Such
+        # points are unsolved, never returned as numbers.
+        area = np.asarray(out["contact_area"], dtype=np.float64)
+        full = area >= CONTACT_AREA_MAX
+        if full.any():
+            for k in _FLOAT_FIELDS:
+                v = np.array(out[k], dtype=np.float64)
+                v[full] = np.nan
+                out[k] = v
+            solved = np.array(out["solved"], dtype=bool)
+            solved[full] = False
+            out["solved"] = solved
         fields = {k: np.asarray(v).reshape(shape)[()] for k, v in out.items()}
         return FrictionResult(**fields)
 
@@ -415,6 +434,11 @@ class FrictionModel:
             else positive("reference_pressure", reference_pressure)
         )
         x = np.log(p / pm)
+        if np.any(np.asarray(r.mu) <= 0):
+            raise InvalidDataError(
+                "pressures: μ_k = 0 at some pressures (a confined contact without adhesion): "
+                "no power law μ_0 (σ0/p_m)^(−n) fits it"
+            )
         y = np.log(r.mu)
         a = np.column_stack([np.ones_like(x), -x])
         coef, *_ = np.linalg.lstsq(a, y, rcond=None)
@@ -567,7 +591,7 @@ class FrictionModel:
             sliding=s,
             deformation_decades=float(d.excitation_decades),
             sliding_decades=float(s.excitation_decades),
-            hysteresis_ratio=float(s.mu_hys / d.mu_hys),
+            hysteresis_ratio=_ratio(float(s.mu_hys), float(d.mu_hys)),
         )
 
     def __repr__(self) -> str:
@@ -575,3 +599,13 @@ class FrictionModel:
             f"FrictionModel({self.track!r}, {self.material!r}, tau_s={self.tau_s!r}, b={self.b}, "
             f"hysteresis_prefactor={self.hysteresis_prefactor!r})"
         )
+
+
+def _ratio(a: float, b: float) -> float:
+    """a/b of two hysteresis coefficients; refused when b = 0 (a confined contact)."""
+    if not b > 0:
+        raise InvalidDataError(
+            f"μ_hys = {b} in the deformation region (confined contact, empty window): the "
+            "ratio of the regions is not defined"
+        )
+    return a / b

@@ -476,3 +476,12 @@ pub const GENERAL_DE_TMAX: f64 = 3.5;
 
 /// A tabulated law covers the patch when its last pressure is at least p_m (1 − this).
 pub const GENERAL_PM_COVER_RTOL: f64 = 1e-9;
+
+/// Below this normalised gap t the Gaussian GW functions are the moment series of
+/// `contact::gw::gauss_ln_gw_deep` (the tail of φ below t is then below 1e-190 relatively, and
+/// the quadrature in w would cancel): exact for integer n, to rounding otherwise.
+pub const GW_GAUSS_DEEP_T: f64 = -30.0;
+
+/// Most terms of that series (each term is ~2j/t² of the previous; 60 terms reach rounding at
+/// t = −30 for any n ≥ 0).
+pub const GW_GAUSS_DEEP_MAX_TERMS: usize = 60;

@@ -42,8 +42,9 @@ use rayon::prelude::*;
 use crate::error::{Error, Result};
 use crate::numerics::integrate;
 use crate::tolerances::{
-    GW_GAUSS_F1_CLOSED_MAX_T, GW_GAUSS_LOG_RANGE, GW_GAUSS_RTOL, GW_GAUSS_TAYLOR_RANGE, GW_GAUSS_TAYLOR_STEP,
-    GW_GAUSS_TAYLOR_TERMS, GW_TREE_LEAF, GW_TREE_MOMENTS, GW_TREE_SERIES_TOL, GW_TREE_THETA, GW_TREE_THETA_N,
+    GW_GAUSS_DEEP_MAX_TERMS, GW_GAUSS_DEEP_T, GW_GAUSS_F1_CLOSED_MAX_T, GW_GAUSS_LOG_RANGE, GW_GAUSS_RTOL,
+    GW_GAUSS_TAYLOR_RANGE, GW_GAUSS_TAYLOR_STEP, GW_GAUSS_TAYLOR_TERMS, GW_TREE_LEAF, GW_TREE_MOMENTS,
+    GW_TREE_SERIES_TOL, GW_TREE_THETA, GW_TREE_THETA_N,
 };
 
 /// ln √(2π).
@@ -236,7 +237,10 @@ pub fn gauss_f0(t: f64) -> f64 {
 /// terms cancel (measured against mpmath: 3e-11 relative at t = 30) and the quadrature is used.
 #[inline]
 pub fn gauss_f1(t: f64) -> f64 {
-    if t <= GW_GAUSS_F1_CLOSED_MAX_T {
+    if t < GW_GAUSS_DEEP_T {
+        // φ(t) and the tail of F_0 are below 1e-190 relatively: F_1 = E[z − t] = −t
+        -t
+    } else if t <= GW_GAUSS_F1_CLOSED_MAX_T {
         normal_pdf(t) - t * gauss_f0(t)
     } else {
         gauss_ln_tabulated(1.0, t).unwrap_or_else(|| gauss_ln_gw(1.0, t)).exp()
@@ -259,6 +263,9 @@ pub fn gauss_gw(n: f64, t: f64) -> f64 {
 pub fn gauss_ln_gw(n: f64, t: f64) -> f64 {
     if n == 0.0 && t < 30.0 {
         return gauss_f0(t).ln();
+    }
+    if t < GW_GAUSS_DEEP_T {
+        return gauss_ln_gw_deep(n, t);
     }
     let p = 2.0 * n + 1.0;
     let e = |w: f64| -> f64 {
@@ -298,6 +305,31 @@ pub fn gauss_ln_gw(n: f64, t: f64) -> f64 {
         }
     }
     (2.0f64).ln() - LN_SQRT_2PI + e0 + sum.ln()
+}
+
+/// ln F_n(t) far below the heights (t < [`GW_GAUSS_DEEP_T`]): with u = −t, F_n is the moment
+/// E[(u + z)^n] of the standard normal up to the tail below z = −u (relatively below 1e-190),
+///
+/// ```text
+/// F_n(t) = u^n Σ_j C(n, 2j) (2j − 1)!! u^(−2j),
+/// ```
+///
+/// summed to rounding (terms fall by ~2j/u² each; the series ends for integer n). The
+/// quadrature in w cancels catastrophically here (s = t + w² near its peak) and its range
+/// search does not end for |t| ≳ 1e160.
+fn gauss_ln_gw_deep(n: f64, t: f64) -> f64 {
+    let u = -t;
+    let inv_u2 = (1.0 / u) / u;
+    let (mut sum, mut term) = (1.0f64, 1.0f64);
+    for j in 1..=GW_GAUSS_DEEP_MAX_TERMS {
+        let jf = j as f64;
+        term *= (n - 2.0 * jf + 2.0) * (n - 2.0 * jf + 1.0) / (2.0 * jf) * inv_u2;
+        sum += term;
+        if term == 0.0 || term.abs() <= f64::EPSILON * 0.25 * sum.abs() {
+            break;
+        }
+    }
+    n * u.ln() + sum.ln()
 }
 
 /// The scaled Gaussian GW pair u(t) = (I_n(t), I_{n−1}(t)), I_m(t) = ∫_0^∞ w^m e^(−tw − w²/2) dw
