@@ -313,3 +313,13 @@ def test_docstring_examples_of_contact_and_friction_run() -> None:
     for mod in (gw_module, model_module):
         result = doctest.testmod(mod)
         assert result.attempted > 0 and result.failed == 0, mod.__name__
+
+
+def test_tread_deformation_flags_an_extrapolated_master_curve() -> None:
+    f = np.logspace(-1, 3, 30)
+    table = rt.MasterCurve.from_table(
+        f, 1e6 * (1 + f**0.3), 2e5 * (1 + f**0.2), t_ref=20.0, extrapolate=True
+    )
+    w = 2 * np.pi * np.array([1.0, 1e5])  # inside, outside the table
+    r = rt.tread_deformation_friction(1.0, 3e5, 8e-3, 0.15, table, w, 20.0)
+    assert r.extrapolated.tolist() == [False, True]

@@ -30,12 +30,16 @@ class TreadDeformation:
         γ_0 = μ_C σ0/|G*| (Eq. 4).
     loss_compliance : ndarray
         J″ = G″/|G*|² in 1/Pa (Eq. 6).
+    extrapolated : ndarray of bool
+        True where (ω, T) reduced to T_ref lies outside a tabulated master curve built with
+        ``extrapolate=True`` (the moduli there are its end-slope continuation).
     """
 
     mu_d: Any
     mu: Any
     strain_amplitude: Any
     loss_compliance: Any
+    extrapolated: Any
 
 
 def tread_deformation_friction(
@@ -116,7 +120,7 @@ def tread_deformation_friction(
         ) from None
     if math.prod(shape) == 0:
         e = np.empty(shape)
-        return TreadDeformation(e, e.copy(), e.copy(), e.copy())
+        return TreadDeformation(e, e.copy(), e.copy(), e.copy(), np.zeros(shape, bool))
     v = material.evaluate(w, t, quantities=("modulus", "loss_compliance"))
     assert v.modulus is not None and v.loss_compliance is not None
     j2 = np.broadcast_to(v.loss_compliance, shape)
@@ -127,4 +131,5 @@ def tread_deformation_friction(
         mu=np.asarray(np.broadcast_to(mc + mu_d, shape))[()],
         strain_amplitude=np.asarray(np.broadcast_to(gamma0, shape))[()],
         loss_compliance=np.asarray(j2)[()],
+        extrapolated=np.asarray(np.broadcast_to(v.extrapolated, shape))[()],
     )
