@@ -323,3 +323,16 @@ def test_tread_deformation_flags_an_extrapolated_master_curve() -> None:
     w = 2 * np.pi * np.array([1.0, 1e5])  # inside, outside the table
     r = rt.tread_deformation_friction(1.0, 3e5, 8e-3, 0.15, table, w, 20.0)
     assert r.extrapolated.tolist() == [False, True]
+
+
+def test_review_edge_cases_of_evaluate_and_calibrate_are_refused() -> None:
+    model = rt.FrictionModel(TRACKS["gaussian"], SBR, tau_s=1e6)
+    with pytest.raises(rt.InvalidDataError, match="velocity"):
+        model.evaluate(np.empty(0), -1.0, 20.0)
+    cplx = rt.FrictionModel(TRACKS["gaussian"], SBR, tau_s=lambda v: v * (1 + 1j))
+    with pytest.raises(rt.InvalidDataError, match="dtype"):
+        cplx.evaluate(3e5, 1.0, 20.0)
+    p, v = np.array([1e5, 2e5, 3e5]), np.array([0.1, 1.0, 3.0])
+    mu = model.evaluate(p, v, 20.0).mu
+    with pytest.raises(rt.InvalidDataError, match="sigma"):
+        rt.calibrate(TRACKS["gaussian"], SBR, p, v, 20.0, mu, sigma=[0.1, 0.1])

@@ -125,7 +125,12 @@ def calibrate(
     if sigma is None:
         w = np.ones_like(y)
     else:
-        s = np.broadcast_to(as_float_array("sigma", sigma), shape).ravel()
+        try:
+            s = np.broadcast_to(as_float_array("sigma", sigma), shape).ravel()
+        except ValueError:
+            raise InvalidDataError(
+                f"sigma of shape {np.shape(sigma)} does not broadcast to the data's {shape}"
+            ) from None
         if not np.all(np.isfinite(s) & (s > 0)):
             raise InvalidDataError("sigma: uncertainties must be finite and > 0")
         w = 1.0 / s

@@ -333,6 +333,12 @@ class FrictionModel:
             ) from None
         size = math.prod(shape)
         if size == 0:
+            # nothing to compute, but the other operands are still checked
+            for (name, _), a in zip(named[:2], arrays[:2], strict=True):
+                if a.size and not np.all(np.isfinite(a) & (a > 0)):
+                    raise InvalidDataError(f"{name}: values must be finite and > 0")
+            if arrays[2].size and not np.all(np.isfinite(arrays[2])):
+                raise InvalidDataError("temperature: values must be finite")
             empty = {f: np.empty(shape) for f in _FLOAT_FIELDS}
             empty |= {f: np.zeros(shape, bool) for f in _BOOL_FIELDS}
             return FrictionResult(**empty)
@@ -370,9 +376,15 @@ class FrictionModel:
             raise InvalidDataError(f"velocity: value {v[i]} at index {i}; must be finite and > 0")
         unique, inverse = np.unique(v, return_inverse=True)
         try:
-            vals = np.asarray(self._tau_callable(unique), dtype=float)
+            raw = np.asarray(self._tau_callable(unique))
         except Exception as e:  # noqa: BLE001 - reported with the callable's own message
             raise InvalidDataError(f"tau_s: the callable failed on the velocities: {e}") from e
+        if raw.dtype.kind not in "fiu":
+            raise InvalidDataError(
+                f"tau_s: the callable returned an array of dtype {raw.dtype}; expected real "
+                "numbers (Pa)"
+            )
+        vals = raw.astype(np.float64)
         if vals.shape == ():
             vals = np.full(unique.shape, float(vals))
         if vals.shape != unique.shape:
