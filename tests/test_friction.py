@@ -336,3 +336,17 @@ def test_review_edge_cases_of_evaluate_and_calibrate_are_refused() -> None:
     mu = model.evaluate(p, v, 20.0).mu
     with pytest.raises(rt.InvalidDataError, match="sigma"):
         rt.calibrate(TRACKS["gaussian"], SBR, p, v, 20.0, mu, sigma=[0.1, 0.1])
+
+
+def test_calibrate_counts_the_points_that_rest_on_an_extrapolated_curve() -> None:
+    w = np.logspace(-2, 12, 300)
+    g1, g2 = SBR.storage(w, 20.0), SBR.loss(w, 20.0)
+    keep = w < 1e5  # a table that ends well inside the excitation windows of fast sliding
+    table = rt.MasterCurve.from_table(
+        w[keep], g1[keep], g2[keep], t_ref=20.0, unit="rad/s", shift=SBR.shift, extrapolate=True
+    )
+    model = rt.FrictionModel(TRACKS["gaussian"], table, tau_s=1e6)
+    p, v = np.array([1e5, 2e5, 3e5])[:, None], np.array([1e-3, 1e-2, 1.0, 10.0])
+    r = model.evaluate(p, v, 20.0)
+    cal = rt.calibrate(TRACKS["gaussian"], table, p, v, 20.0, r.mu)
+    assert cal.extrapolated == int(np.count_nonzero(r.extrapolated)) > 0

@@ -40,6 +40,10 @@ class Calibration:
         rms of the residuals.
     model : FrictionModel
         The model with the fitted b and τ_s.
+    extrapolated : int
+        Number of points whose excitation window left a tabulated master curve built with
+        ``extrapolate=True`` (their moduli, and so the fit, rest on its end-slope
+        continuation); 0 for a Prony series.
     """
 
     b: float
@@ -51,6 +55,7 @@ class Calibration:
     residuals: NDArray[np.float64]
     rms: float
     model: FrictionModel
+    extrapolated: int = 0
 
 
 def calibrate(
@@ -180,4 +185,5 @@ def calibrate(
         residuals=resid.reshape(shape),
         rms=float(np.sqrt(np.mean(resid**2))),
         model=model,
+        extrapolated=int(np.count_nonzero(np.broadcast_to(r.extrapolated, shape))),
     )
