@@ -719,3 +719,11 @@ def test_a_curve_gives_back_its_terms_or_its_table() -> None:
     assert tab is not None and t.terms is None
     np.testing.assert_allclose(tab[0], 2 * np.pi * f)
     np.testing.assert_allclose(tab[1], 1e6 * (1 + f**0.3))  # E/3
+
+
+def test_errors_of_broadcast_operands_name_the_operands_own_index() -> None:
+    c = rt.representative_compound()
+    with pytest.raises(D, match=r"at index \(1, 0\) of omega \(point \(1, 0\) of the broadcast"):
+        c.storage([[1.0], [-1.0], [2.0]], [20.0, 30.0, 40.0, 50.0])
+    with pytest.raises(D, match=r"index \(1, 0\) of T \(point \(1, 0\)"):
+        c.loss([1.0, 2.0], [[20.0], [-150.0]])

@@ -8,6 +8,7 @@ data become shear by G = E/3, incompressible rubber). Evaluation runs in Rust, i
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -79,6 +80,32 @@ def _quantity_names(quantities: Any) -> tuple[str, ...]:
             f"quantities must name at least one quantity, each once, got {quantities!r}"
         )
     return names
+
+
+def _operand_index(
+    e: InvalidDataError,
+    shape: tuple[int, ...],
+    w_shape: tuple[int, ...],
+    t_shape: tuple[int, ...],
+) -> InvalidDataError:
+    """The kernel's error with its flat index into the broadcast points restated as the
+    index of the offending operand (``omega`` or ``T``) and of the broadcast point."""
+    msg = str(e)
+    m = re.search(r"at index (\d+)", msg) or re.search(r"\(index (\d+)\)", msg)
+    if m is None:
+        return e
+    point = np.unravel_index(int(m.group(1)), shape)
+    operand = t_shape if msg.startswith("T") else w_shape
+    lead = len(shape) - len(operand)
+    own = tuple(0 if d == 1 else int(point[lead + k]) for k, d in enumerate(operand))
+    where = (
+        f"at index {own if len(own) != 1 else own[0]} of {'T' if msg.startswith('T') else 'omega'}"
+    )
+    pt = tuple(int(i) for i in point)
+    text = f"{where} (point {pt} of the broadcast shape {shape})"
+    if m.group(0).startswith("("):
+        text = f"({text})"
+    return type(e)(msg.replace(m.group(0), text))
 
 
 def _flat(a: NDArray[np.float64], shape: tuple[int, ...]) -> NDArray[np.float64]:
@@ -612,7 +639,12 @@ class MasterCurve:
         n = int(np.prod(shape))
         out = [np.empty(n) for _ in quantities]
         ext = np.empty(n, dtype=bool)
-        self._kernel.evaluate_into(_flat(w, shape), _flat(t, shape), list(quantities), out, ext)
+        try:
+            self._kernel.evaluate_into(_flat(w, shape), _flat(t, shape), list(quantities), out, ext)
+        except InvalidDataError as e:
+            if w.shape == shape and t.shape == shape:
+                raise
+            raise _operand_index(e, shape, w.shape, t.shape) from None
         return [v.reshape(shape) for v in out], ext.reshape(shape) if flags else None
 
     def _one(self, quantity: str, omega: ArrayLike, T: ArrayLike) -> Any:
