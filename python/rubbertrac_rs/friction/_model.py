@@ -20,13 +20,11 @@ from rubbertrac_rs.surface._track import Track
 if TYPE_CHECKING:
     from rubbertrac_rs.tire._general import GeneralBrushTire
 
-#: A_c/A_0 at or above this is full contact, where Eq. 17 (a partial-contact law) no longer
-#: holds: such points are reported unsolved (NaN) by FrictionModel.evaluate.
-CONTACT_AREA_MAX = 1.0
-#: [reading] FrictionModel.tire: sliding velocities below this (m/s) are taken at it.
-TIRE_MIN_SLIDING_VELOCITY = 1e-4
-#: [reading] FrictionModel.tire: decades of pressure below p_m at which μ_k is sampled.
-TIRE_PRESSURE_DECADES = 3.0
+from rubbertrac_rs._readings import (  # noqa: E402 - after the TYPE_CHECKING block
+    CONTACT_AREA_MAX,
+    TIRE_MIN_SLIDING_VELOCITY,
+    TIRE_PRESSURE_DECADES,
+)
 
 __all__ = [
     "FootprintRegions",
