@@ -12,6 +12,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._readings import (
+    CONTACT_AREA_MAX,
+    TIRE_MIN_SLIDING_VELOCITY,
+    TIRE_PRESSURE_DECADES,
+)
 from rubbertrac_rs._validation import as_float_array, finite, positive
 from rubbertrac_rs.contact._gw import HeightDistribution
 from rubbertrac_rs.material._master import MasterCurve
@@ -19,12 +24,6 @@ from rubbertrac_rs.surface._track import Track
 
 if TYPE_CHECKING:
     from rubbertrac_rs.tire._general import GeneralBrushTire
-
-from rubbertrac_rs._readings import (  # noqa: E402 - after the TYPE_CHECKING block
-    CONTACT_AREA_MAX,
-    TIRE_MIN_SLIDING_VELOCITY,
-    TIRE_PRESSURE_DECADES,
-)
 
 __all__ = [
     "FootprintRegions",
