@@ -1044,10 +1044,24 @@ case("DmaData", "duplicates", lambda: _DMA().master_curve(t_ref=0, duplicates="x
 case("DmaData", "refuse-dupl", lambda: _DMA().master_curve(t_ref=0, duplicates="error"), D)
 case(
     "representative_compound",
-    "below-singularity",
+    "below-valid-range",
     lambda: rt.representative_compound().loss(1.0, -120.0),
     D,
-    "singularity",
+    "valid range",
+)
+case(
+    "MasterCurve.with_temperature_range",
+    "t_ref-outside",
+    lambda: rt.representative_compound().with_temperature_range(30.0, 40.0),
+    D,
+    "temperature_range",
+)
+case(
+    "MasterCurve.with_temperature_range",
+    "nan",
+    lambda: rt.representative_compound().with_temperature_range(NAN, 40.0),
+    P,
+    r"\blo\b",
 )
 
 # MasterCurve.fit_prony, MasterCurve.from_isotherms, WLF.fit, Arrhenius.fit -----------------

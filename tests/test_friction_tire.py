@@ -67,5 +67,5 @@ def test_tire_hand_over_refuses_bad_arguments(model: rt.FrictionModel) -> None:
         model.tire(*GEOM, mu_s=1.2, vehicle_speed=20.0, temperature=20.0, pressure_decades=9)
     with pytest.raises(rt.InvalidParameterError, match="vehicle_speed"):
         model.tire(*GEOM, mu_s=1.2, vehicle_speed=-1.0, temperature=20.0)
-    with pytest.raises(rt.InvalidDataError, match="singularity"):
+    with pytest.raises(rt.InvalidDataError, match="valid range"):
         model.tire(*GEOM, mu_s=1.2, vehicle_speed=20.0, temperature=-150.0).curve([0.5])

@@ -502,7 +502,8 @@ def test_representative_compound_has_the_published_magnitudes_it_claims() -> Non
         rtol=1e-12,
     )
     w10 = 2 * np.pi * 10.0
-    T = np.arange(-90.0, 100.5, 0.5)
+    assert c.temperature_range == (-70.0, 150.0)
+    T = np.arange(-70.0, 100.5, 0.5)
     v = c.evaluate(w10, T)
     t_loss, t_tand = T[np.argmax(v.loss)], T[np.argmax(v.tan_delta)]
     print(
@@ -511,15 +512,17 @@ def test_representative_compound_has_the_published_magnitudes_it_claims() -> Non
     assert -55.0 <= t_loss <= -45.0  # "glass transition near −50 °C"
     assert 3.0 <= t_tand - t_loss <= 15.0  # tan δ peaks above the G'' peak, as measured DMA do
     rubbery = c.modulus(w10, 20.0)
-    glassy = c.modulus(1e12, -80.0)
+    glassy = c.modulus(1e12, -70.0)
     print(f"|G*| 10 Hz 20 °C {rubbery / 1e6:.2f} MPa; glassy {glassy / 1e9:.2f} GPa")
     assert 0.5e6 <= rubbery <= 5e6  # "of order 1 MPa rubbery"
     assert 0.5e9 <= glassy <= 1e9  # "0.5–1 GPa glassy"
     td0, td60 = c.tan_delta(w10, [0.0, 60.0])
     assert td0 > 1.5 * td60 and 0.1 <= td0 <= 0.5 and 0.02 <= td60 <= 0.15
-    # T at the WLF singularity (20 − 121.6 °C) is refused.
+    # T outside the declared range is refused, and so is the WLF singularity of the law itself
+    with pytest.raises(D, match="valid range -70"):
+        c.modulus(1.0, -80.0)
     with pytest.raises(D, match="singularity"):
-        c.modulus(1.0, -101.6)
+        c.shift.log_at(-101.6)
 
 
 # ------------------------------------------------------------------------------------------
@@ -726,4 +729,23 @@ def test_errors_of_broadcast_operands_name_the_operands_own_index() -> None:
     with pytest.raises(D, match=r"at index \(1, 0\) of omega \(point \(1, 0\) of the broadcast"):
         c.storage([[1.0], [-1.0], [2.0]], [20.0, 30.0, 40.0, 50.0])
     with pytest.raises(D, match=r"index \(1, 0\) of T \(point \(1, 0\)"):
-        c.loss([1.0, 2.0], [[20.0], [-150.0]])
+        c.loss([1.0, 2.0], [[20.0], [-75.0]])
+
+
+def test_a_declared_temperature_range_is_enforced_everywhere() -> None:
+    c = rt.MasterCurve.from_prony(1e6, [1e8], [1e-6], t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0))
+    r = c.with_temperature_range(0.0, 40.0)
+    assert c.temperature_range is None and r.temperature_range == (0.0, 40.0)
+    np.testing.assert_array_equal(r.storage(1.0, [0.0, 40.0]), c.storage(1.0, [0.0, 40.0]))
+    with pytest.raises(D, match="valid range 0"):
+        r.storage(1.0, [10.0, 41.0])
+    with pytest.raises(D, match="temperature_range"):
+        c.with_temperature_range(30.0, 40.0)  # t_ref outside
+    with pytest.raises(D, match="temperature_range"):
+        c.with_temperature_range(40.0, 0.0)
+    import pickle
+
+    assert pickle.loads(pickle.dumps(r)).temperature_range == (0.0, 40.0)
+    model = rt.FrictionModel(rt.Track(2.35, 1.18e-3, 4.2e-3), r, tau_s=1e6)
+    with pytest.raises(D, match="valid range"):
+        model.evaluate(3e5, 1.0, 50.0)

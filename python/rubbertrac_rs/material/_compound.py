@@ -33,6 +33,9 @@ EDGE_SLOPE = 2.0
 #: Floor of the per-term modulus above the glassy edge (Pa, before the final normalisation):
 #: the slowly relaxing filler network that keeps tan δ near 0.1 in the rubbery plateau.
 FILLER_FLOOR = 1.0e5
+#: Declared valid temperatures, °C: T_g − 20 K to T_g + 200 K, where WLF with the universal
+#: constants is customarily used (below T_g the shift is no longer WLF-like).
+VALID_RANGE = (-70.0, 150.0)
 #: Relaxation times τ_i = 10^(k/2) s for k = 2·TAU_DECADES[0] … 2·TAU_DECADES[1].
 TAU_DECADES = (-16, 4)
 
@@ -57,8 +60,8 @@ def representative_compound() -> MasterCurve:
     parameters chosen to the magnitudes published for filled E-SBR tread compounds:
 
     * glass transition T_g = −50 °C; WLF with the universal constants C₁ = 17.44,
-      C₂ = 51.6 K at T_g, referred to 20 °C (C₁ = 7.40, C₂ = 121.6 K; singular at
-      −101.6 °C, where :meth:`MasterCurve.storage` and friends refuse T);
+      C₂ = 51.6 K at T_g, referred to 20 °C (C₁ = 7.40, C₂ = 121.6 K); declared valid
+      from −70 to 150 °C (``temperature_range``; other temperatures are refused);
     * |G*| of order 1 MPa in the rubbery plateau (G∞ = 1 MPa; about 2 MPa at 10 Hz and
       20 °C) and 0.7 GPa in the glassy limit;
     * a relaxation spectrum g_i ∝ τ_i^(−0.3) above a glassy edge at τ = 10⁻¹² s (at 20 °C)
@@ -88,4 +91,5 @@ def representative_compound() -> MasterCurve:
     """
     tau, g = _spectrum()
     shift = WLF(WLF_C1_TG, WLF_C2_TG, TG).with_reference(T_REF)
-    return MasterCurve.from_prony(G_RUBBERY, g, tau, t_ref=T_REF, shift=shift)
+    curve = MasterCurve.from_prony(G_RUBBERY, g, tau, t_ref=T_REF, shift=shift)
+    return curve.with_temperature_range(*VALID_RANGE)

@@ -252,6 +252,29 @@ class MasterCurve:
             (self._recipe, self.t_ref, self.shift, self.kind, self.extrapolate, public),
         )
 
+    @property
+    def temperature_range(self) -> tuple[float, float] | None:
+        """The temperatures (°C) at which the curve is declared valid (see
+        :meth:`with_temperature_range`), or None: then only the shift's own domain limits T."""
+        return self._kernel.temperature_range()
+
+    def with_temperature_range(self, lo: float, hi: float) -> MasterCurve:
+        """The same curve declared valid for ``lo`` ≤ T ≤ ``hi`` (°C) only.
+
+        Every evaluation — and every friction or tread-deformation result built on the
+        curve — then refuses a temperature outside the range (``InvalidDataError`` naming T
+        and the range), as for a material's measured or trusted range; the shift's own domain
+        (the WLF singularity, a table's ends) still applies inside it.
+
+        Raises
+        ------
+        InvalidParameterError
+            ``lo``, ``hi`` not finite.
+        InvalidDataError
+            ``lo`` ≥ ``hi``, or ``t_ref`` outside the range.
+        """
+        return self._then("temperature_range", finite("lo", lo), finite("hi", hi))
+
     def with_payne(self, payne: Kraus, amplitude: float) -> MasterCurve:
         """The same curve at the strain amplitude ``amplitude`` by a Payne-effect correction.
 

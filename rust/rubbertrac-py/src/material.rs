@@ -184,6 +184,16 @@ impl MasterCurveKernel {
         self.inner.with_vertical(v).map(|inner| MasterCurveKernel { inner }).map_err(to_py)
     }
 
+    /// The same curve valid for lo ≤ T ≤ hi (°C) only.
+    fn with_temperature_range(&self, lo: f64, hi: f64) -> PyResult<Self> {
+        self.inner.with_temperature_range(lo, hi).map(|inner| MasterCurveKernel { inner }).map_err(to_py)
+    }
+
+    /// The declared valid temperature range (°C), if any.
+    fn temperature_range(&self) -> Option<(f64, f64)> {
+        self.inner.temperature_range()
+    }
+
     /// The factors (on G′, on G″) of `with_scale`; (1, 1) without.
     fn scale(&self) -> (f64, f64) {
         self.inner.scale()

@@ -149,6 +149,8 @@ pub struct MasterCurve {
     scale: (f64, f64),
     /// The vertical shift b_T(T) of G*(ω, T) = b_T G*(ω a_T, T_ref), if any.
     vertical: Option<VerticalShift>,
+    /// The temperatures (°C) at which the curve is declared valid, if restricted.
+    t_range: Option<(f64, f64)>,
 }
 
 /// A vertical shift factor b_T(T) of time–temperature superposition (from shifting raw
@@ -214,7 +216,7 @@ impl MasterCurve {
                 }
             }
         }
-        Ok(MasterCurve { source, t_ref, shift, scale: (1.0, 1.0), vertical: None })
+        Ok(MasterCurve { source, t_ref, shift, scale: (1.0, 1.0), vertical: None, t_range: None })
     }
 
     /// The same curve with G′ multiplied by `storage_factor` and G″ by `loss_factor` at every
@@ -242,6 +244,27 @@ impl MasterCurve {
             }
         }
         Ok(MasterCurve { vertical: Some(vertical), ..self.clone() })
+    }
+
+    /// The same curve declared valid for `lo` ≤ T ≤ `hi` (°C) only: every other temperature
+    /// is refused (as a material's measured or trusted range, beyond the shift's own domain).
+    /// `lo` < `hi`, both finite, T_ref within.
+    pub fn with_temperature_range(&self, lo: f64, hi: f64) -> Result<Self> {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(Error::data("temperature_range", format!("({lo}, {hi}) °C: need finite lo < hi")));
+        }
+        if !(lo..=hi).contains(&self.t_ref) {
+            return Err(Error::data(
+                "temperature_range",
+                format!("({lo}, {hi}) °C does not contain t_ref = {} °C", self.t_ref),
+            ));
+        }
+        Ok(MasterCurve { t_range: Some((lo, hi)), ..self.clone() })
+    }
+
+    /// The declared valid temperature range (°C), if any.
+    pub fn temperature_range(&self) -> Option<(f64, f64)> {
+        self.t_range
     }
 
     /// The vertical shift, if any.
@@ -282,6 +305,14 @@ impl MasterCurve {
     }
 
     fn check_temperature(&self, t: f64) -> Result<()> {
+        if let Some((lo, hi)) = self.t_range {
+            if t.is_finite() && !(lo..=hi).contains(&t) {
+                return Err(Error::data(
+                    "T",
+                    format!("T = {t} °C is outside the material's valid range {lo} … {hi} °C"),
+                ));
+            }
+        }
         if let Some(VerticalShift::Table(p)) = &self.vertical {
             if t.is_finite() && !p.contains(t) {
                 let (lo, hi) = p.range();
@@ -315,10 +346,12 @@ impl MasterCurve {
             Some(VerticalShift::Table(p)) => p.contains(t),
             _ => true,
         };
-        v && match &self.shift {
-            Some(s) => s.admits(t),
-            None => t == self.t_ref,
-        }
+        let r = self.t_range.is_none_or(|(lo, hi)| (lo..=hi).contains(&t));
+        v && r
+            && match &self.shift {
+                Some(s) => s.admits(t),
+                None => t == self.t_ref,
+            }
     }
 
     fn log_at(&self, t: f64) -> f64 {
