@@ -350,3 +350,27 @@ def test_calibrate_counts_the_points_that_rest_on_an_extrapolated_curve() -> Non
     r = model.evaluate(p, v, 20.0)
     cal = rt.calibrate(TRACKS["gaussian"], table, p, v, 20.0, r.mu)
     assert cal.extrapolated == int(np.count_nonzero(r.extrapolated)) > 0
+
+
+def test_calibrate_recovers_a_velocity_dependent_tau_s_law() -> None:
+    # τ_s(v) through three nodes, linear in ln v (the law calibrate fits): synthetic μ from it,
+    # then b and the node values back to rounding, and the calibrated model reproduces μ
+    tr = TRACKS["blunt"]
+    nodes = np.array([1e-3, 3e-2, 1.0])
+    values = np.array([1.2e6, 0.8e6, 0.3e6])
+
+    def law(v: np.ndarray) -> np.ndarray:
+        return np.interp(np.log(v), np.log(nodes), values)
+
+    truth = rt.FrictionModel(tr, SBR, tau_s=law, b=1.4)
+    p = np.array([1e5, 2e5, 4e5])[:, None]
+    v = np.logspace(-3, 0, 9)
+    mu = truth.evaluate(p, v, 20.0).mu
+    cal = rt.calibrate(tr, SBR, p, v, 20.0, mu, tau_s_velocities=nodes)
+    assert cal.b == pytest.approx(1.4, rel=1e-8)
+    assert cal.tau_s_values is not None and cal.tau_s_values_stderr is not None
+    np.testing.assert_allclose(cal.tau_s_values, values, rtol=1e-8)
+    assert math.isnan(cal.tau_s) and cal.rms < 1e-10
+    np.testing.assert_allclose(cal.model.evaluate(p, v, 20.0).mu, mu, rtol=1e-10)
+    with pytest.raises(rt.InvalidDataError, match="tau_s_velocities"):
+        rt.calibrate(tr, SBR, p, v, 20.0, mu, tau_s_velocities=[1.0])
