@@ -16,12 +16,14 @@ J. D. Ulmer, Rubber Chem. Technol. 69 (1996) 15.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
+from rubbertrac_rs._numerics import golden_min
 from rubbertrac_rs._validation import as_float_array
 
 __all__ = ["Kraus", "KrausFit"]
@@ -210,9 +212,17 @@ class Kraus:
         lgc, m = float(lgs[ij[0]]), float(ms[ij[1]])
         # Refine by coordinate-wise golden sections on shrinking intervals.
         da, dm = float(lgs[1] - lgs[0]), float(ms[1] - ms[0])
+
+        def by_lgc(x: float, m: float) -> float:
+            return solve(x, m)[0]
+
+        def by_m(x: float, lgc: float) -> float:
+            return solve(lgc, x)[0]
+
         for _ in range(4):
-            lgc = _golden(lambda a, m=m: solve(a, m)[0], lgc - da, lgc + da)  # type: ignore[misc]
-            m = _golden(lambda b, a=lgc: solve(a, b)[0], max(m - dm, 0.05), min(m + dm, 5.0))  # type: ignore[misc]
+            lgc = golden_min(partial(by_lgc, m=m), lgc - da, lgc + da, max_iter=40)[0]
+            lo_m, hi_m = max(m - dm, 0.05), min(m + dm, 5.0)
+            m = golden_min(partial(by_m, lgc=lgc), lo_m, hi_m, max_iter=40)[0]
             da, dm = da / 3, dm / 3
         best = (lgc, m)
         c, p = solve(*best)
@@ -255,24 +265,6 @@ class Kraus:
             f"loss_peak_ratio={self.loss_peak_ratio:.4g}, m={self.m:.4g}, "
             f"reference_amplitude={self.reference_amplitude:.4g})"
         )
-
-
-def _golden(f: Any, a: float, b: float, iters: int = 40) -> float:
-    """Minimum of a unimodal f on [a, b] by golden-section search (a few dozen evaluations
-    of a 2-parameter least squares: SciPy is not a runtime dependency)."""
-    phi = (np.sqrt(5.0) - 1.0) / 2.0
-    c, d = b - phi * (b - a), a + phi * (b - a)
-    fc, fd = f(c), f(d)
-    for _ in range(iters):
-        if fc < fd:
-            b, d, fd = d, c, fc
-            c = b - phi * (b - a)
-            fc = f(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + phi * (b - a)
-            fd = f(d)
-    return (a + b) / 2.0
 
 
 @dataclass(frozen=True)

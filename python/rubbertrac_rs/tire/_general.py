@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._numerics import golden_min
 from rubbertrac_rs._validation import as_float_array, positive, positive_int
 from rubbertrac_rs.tire._brush import BrushCurve, BrushPeak, as_slips, curve_from_arrays
 
@@ -350,21 +351,10 @@ class GeneralBrushTire:
         full = np.flatnonzero(c.adhesion_ratio == 0.0)
         crit = float(grid[full[0]]) if full.size and grid[full[0]] < 1.0 else None
         lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-        f = lambda s: float(self.curve(np.array([s])).mu[0])  # noqa: E731
-        r = (math.sqrt(5.0) - 1.0) / 2.0
-        a, b = float(lo), float(hi)
-        x1, x2 = b - r * (b - a), a + r * (b - a)
-        f1, f2 = f(x1), f(x2)
-        while b - a > tol:
-            if f1 >= f2:
-                b, x2, f2 = x2, x1, f1
-                x1 = b - r * (b - a)
-                f1 = f(x1)
-            else:
-                a, x1, f1 = x1, x2, f2
-                x2 = a + r * (b - a)
-                f2 = f(x2)
-        cands = [(float(c.mu[i]), float(grid[i])), (f1, x1), (f2, x2)]
+        x, neg = golden_min(
+            lambda s: -float(self.curve(np.array([s])).mu[0]), float(lo), float(hi), xtol=tol
+        )
+        cands = [(float(c.mu[i]), float(grid[i])), (-neg, x)]
         best_mu, best_s = max(cands)
         at = self.curve(np.array([best_s]))
         interior = best_s < 1.0 and best_mu > float(c.mu[-1])
