@@ -81,6 +81,19 @@ fn fit_prony_table<'py>(
     ))
 }
 
+/// A shift law fitted by `fit` (the core's fit_wlf or fit_arrhenius), GIL released.
+fn fit_law<'py>(
+    py: Python<'py>,
+    temperature: &PyReadonlyArray1<'py, f64>,
+    log_at: &PyReadonlyArray1<'py, f64>,
+    t_ref: f64,
+    fit: fn(&[f64], &[f64], f64) -> rubbertrac_core::error::Result<LawFit>,
+) -> PyResult<LawTuple<'py>> {
+    let (t, l) = (slice1("temperature", temperature)?, slice1("log_at", log_at)?);
+    let f = py.detach(|| fit(t, l, t_ref)).map_err(to_py)?;
+    Ok(law_tuple(py, f))
+}
+
 fn law_tuple(py: Python<'_>, f: LawFit) -> LawTuple<'_> {
     let params = match f.shift {
         Shift::Wlf { c1, c2, .. } => vec![c1, c2],
@@ -98,9 +111,7 @@ fn fit_wlf<'py>(
     log_at: PyReadonlyArray1<'py, f64>,
     t_ref: f64,
 ) -> PyResult<LawTuple<'py>> {
-    let (t, l) = (slice1("temperature", &temperature)?, slice1("log_at", &log_at)?);
-    let f = py.detach(|| fit::fit_wlf(t, l, t_ref)).map_err(to_py)?;
-    Ok(law_tuple(py, f))
+    fit_law(py, &temperature, &log_at, t_ref, fit::fit_wlf)
 }
 
 /// Arrhenius fitted to (T °C, log10 a_T) at fixed t_ref: ([E_a], [σ], residuals, rms).
@@ -111,9 +122,7 @@ fn fit_arrhenius<'py>(
     log_at: PyReadonlyArray1<'py, f64>,
     t_ref: f64,
 ) -> PyResult<LawTuple<'py>> {
-    let (t, l) = (slice1("temperature", &temperature)?, slice1("log_at", &log_at)?);
-    let f = py.detach(|| fit::fit_arrhenius(t, l, t_ref)).map_err(to_py)?;
-    Ok(law_tuple(py, f))
+    fit_law(py, &temperature, &log_at, t_ref, fit::fit_arrhenius)
 }
 
 /// Raw isotherms (ω rad/s, G′, G″ Pa, T °C) shifted into a master curve at t_ref; with `shift`

@@ -90,19 +90,27 @@ pub fn ln_ratio(slip: f64, ln_critical_adhesional_slip: f64) -> f64 {
 /// trouble, and is reported rather than returned as a number.
 #[inline]
 pub fn breakaway(n: f64, ln_ra: f64) -> Result<Breakaway> {
+    match breakaway_closed(n, ln_ra) {
+        Some(b) => Ok(b),
+        None => breakaway_newton(n, ln_ra),
+    }
+}
+
+/// The breakaway point where it needs no iteration: the limits ln r_a = ±∞, n = 0 (Eq. 30)
+/// and n = 1/3 (Eq. 34); None for the general n.
+#[inline]
+fn breakaway_closed(n: f64, ln_ra: f64) -> Option<Breakaway> {
     if ln_ra == f64::NEG_INFINITY {
-        return Ok(Breakaway::STICK);
+        Some(Breakaway::STICK)
+    } else if ln_ra == f64::INFINITY {
+        Some(Breakaway::SLIDE)
+    } else if n == 0.0 {
+        Some(breakaway_amontons(ln_ra))
+    } else if n == N_HERTZ {
+        Some(breakaway_hertz(ln_ra))
+    } else {
+        None
     }
-    if ln_ra == f64::INFINITY {
-        return Ok(Breakaway::SLIDE);
-    }
-    if n == 0.0 {
-        return Ok(breakaway_amontons(ln_ra));
-    }
-    if n == N_HERTZ {
-        return Ok(breakaway_hertz(ln_ra));
-    }
-    breakaway_newton(n, ln_ra)
 }
 
 /// n = 0 (Eq. 30): α_s = min(r_a, 1).
@@ -300,17 +308,8 @@ impl BreakawaySolver {
     #[inline]
     pub fn solve(&self, ln_ra: f64) -> Result<Breakaway> {
         let n = self.n;
-        if ln_ra == f64::NEG_INFINITY {
-            return Ok(Breakaway::STICK);
-        }
-        if ln_ra == f64::INFINITY {
-            return Ok(Breakaway::SLIDE);
-        }
-        if n == 0.0 {
-            return Ok(breakaway_amontons(ln_ra));
-        }
-        if n == N_HERTZ {
-            return Ok(breakaway_hertz(ln_ra));
+        if let Some(b) = breakaway_closed(n, ln_ra) {
+            return Ok(b);
         }
         let (c1, c2, k, small_is_sliding) = coefficients(n, ln_ra);
         let table = &self.tables[usize::from(!small_is_sliding)];
