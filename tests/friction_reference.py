@@ -74,6 +74,7 @@ def reference_point(
     tau_s: float,
     b: float = 1.0,
     c_h: float = math.pi,
+    spectrum_length: str = "xi_perp",
 ) -> dict[str, float | bool]:
     D, xp, xl = tr.D, tr.xi_perp, tr.xi_par
     wmin = 2 * math.pi * velocity / xl
@@ -81,15 +82,17 @@ def reference_point(
     sig_s = tr.s * tr.sigma / xp
     y = pressure / (0.53 * xp / xl * g1 * sig_s**1.5)
     # Eq. 13 for t_s: F_3/2 decreasing; bracket wide enough
-    lo, hi = -30.0, 30.0
+    # F_3/2 falls from ~|t|^1.5 at t << 0 to 0: a bracket as wide as the tail of doubles
+    lo, hi = -1e3, 40.0
     if tr.samples is not None:
-        lo, hi = tr.samples.min() - 30.0, tr.samples.max()
+        lo, hi = tr.samples.min() - 1e3, tr.samples.max()
     ts = optimize.brentq(
         lambda u: math.log(max(tr.F(1.5, u), 1e-320)) - math.log(y), lo, hi, xtol=1e-14, rtol=1e-15
     )
     t = tr.s * ts + tr.z0 / tr.sigma
     f0, f1, f32 = tr.F(0, t), tr.F(1, t), tr.F(1.5, ts)
-    c = 0.09 * math.pi * sig_s**1.5 * (xp / xl) * (2 * D - 4) / (2 * D - 2)
+    # Eq. 15 with its constant 0.09 (no lost π)
+    c = 0.09 * sig_s**1.5 * (xp / xl) * (2 * D - 4) / (2 * D - 2)
     ln_cq = math.log(c * f0 / f32)
     out: dict[str, float | bool] = {"gap": t, "summit_gap": ts, "confined": ln_cq >= 0}
     if ln_cq >= 0:
@@ -115,7 +118,9 @@ def reference_point(
     area = (
         (2 * D - 4) ** 2 * xl * f0**2 * f32 * g1 / (808 * sig_s**1.5 * (2 * D - 2) ** 2 * xp * g2)
     ) ** (1 / 3)
-    mu_hys = c_h * delta * k / (pressure * xl**2)
+    # Eq. 11 with the spectrum of the height in units of ℓ (default ξ⊥)
+    ell = {"xi_perp": xp, "xi_par": xl, "sigma": tr.sigma}[spectrum_length]
+    mu_hys = c_h * delta * k / (pressure * ell**2)
     mu_adh = tau_s / pressure * area
     out |= {
         "penetration": delta,

@@ -794,14 +794,14 @@ case(
 case(
     "Track.from_scan",
     "summit_window-beyond-profile",
-    lambda: fs(rough(), 1e-4, summit_window=1.0),
+    lambda: fs(rough(), 1e-4, summit_window=1.0, model="eq8"),
     I,
     "summit window",
 )
 case(
     "Track.from_scan",
     "summit_window-one-sample",
-    lambda: fs(rough(), 1e-4, summit_window=1e-5),
+    lambda: fs(rough(), 1e-4, summit_window=1e-5, model="eq8"),
     P,
     "summit_window",
 )
@@ -2204,6 +2204,7 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "gw-n-negative": lambda: _core.gw(-1.0, np.zeros(2), _G._kernel),
     "gw-distribution-none": lambda: _core.gw(1.5, np.zeros(2), None),
     "readings-extra-argument": lambda: _core.readings(1),
+    "named_readings-extra-argument": lambda: _core.named_readings(1),
 }
 
 
@@ -2251,7 +2252,9 @@ def test_every_core_function_is_called_with_bad_input() -> None:
     covered = {n.split(".")[0] for n in CORE_ARRAY_CALLS} | {
         n.split("-")[0] for n in CORE_SCALAR_CASES
     }
-    assert functions - {"get_num_threads"} <= covered, sorted(functions - covered)
+    # no arguments, nothing to refuse
+    argless = {"get_num_threads", "named_readings"}
+    assert functions - argless <= covered, sorted(functions - covered)
 
 
 def test_more_log_lags_than_exist_gives_every_lag_without_allocating_them() -> None:

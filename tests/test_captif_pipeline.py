@@ -305,13 +305,16 @@ def test_the_two_stations_of_one_track_agree(pipelines: dict[str, Pipeline]) -> 
 
 def test_track_from_scan_equals_the_explicit_pipeline(run: Pipeline) -> None:
     # Track.from_scan's documented steps: detrend, despike, detrend, C_z at 128 log lags, the
-    # Eq. 8 fit, φ with 100 bins, summits over ξ∥. Parallel sums may differ in the last bits.
+    # Eq. 9 fit (and the Eq. 8 fit beside it), φ with 100 bins, summits over the Eq. 8 ξ∥.
+    # Parallel sums may differ in the last bits.
     s, t = run.scan, run.track
     d = rt.despike(rt.detrend(s.z, kind="linear"))
     z = rt.detrend(d.z, kind="linear")
-    fit = rt.fit_self_affine(rt.height_difference_correlation(z, s.dx, lags="log", n_lags=128))
+    hdc = rt.height_difference_correlation(z, s.dx, lags="log", n_lags=128)
+    fit = rt.fit_self_affine(hdc, model="eq9")
+    paper = rt.fit_self_affine(hdc)
     stats = rt.height_distribution(z, bins=100)
-    summ = rt.summits(z, s.dx, fit.xi_par)
+    summ = rt.summits(z, s.dx, paper.xi_par)
     assert t.despiked is not None and t.despiked.removed == d.removed
     for got, want in [
         (t.D, fit.D),
@@ -324,12 +327,16 @@ def test_track_from_scan_equals_the_explicit_pipeline(run: Pipeline) -> None:
         (t.summit_shift, summ.shift),
     ]:
         assert got == pytest.approx(want, rel=1e-9)
-    assert t.dx == s.dx and t.sigma_descriptors == pytest.approx(fit.xi_perp / math.sqrt(2))
+    assert t.paper_descriptors is not None
+    assert t.paper_descriptors.D == pytest.approx(paper.D, rel=1e-9)
+    assert t.paper_descriptors.xi_par == pytest.approx(paper.xi_par, rel=1e-9)
+    assert t.dx == s.dx
+    assert t.sigma_descriptors == pytest.approx(fit.xi_perp * math.sqrt(3.5 - fit.D))
     assert t.heights is not None and t.heights.size == stats.count
     np.testing.assert_allclose(t.heights, stats.samples, rtol=1e-9, atol=1e-12)
-    # the README's order (despike, then detrend) gives the same track within the fit errors
-    assert abs(t.D - run.fit_log.D) < 3 * run.fit_log.D_err + 0.01
-    assert t.xi_par == pytest.approx(run.fit_log.xi_par, rel=0.1)
+    # the README's order (despike, then detrend) gives the same Eq. 8 fit within its errors
+    assert abs(paper.D - run.fit_log.D) < 3 * run.fit_log.D_err + 0.01
+    assert paper.xi_par == pytest.approx(run.fit_log.xi_par, rel=0.1)
 
 
 def test_track_from_the_file_name_equals_track_from_the_scan(run: Pipeline) -> None:

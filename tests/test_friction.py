@@ -36,6 +36,7 @@ def _compare(model: rt.FrictionModel, p: float, v: float, T: float, tau_s: float
         tau_s=tau_s,
         b=model.b,
         c_h=math.pi if model.hysteresis_prefactor == "pi" else 1 / (4 * math.pi),
+        spectrum_length=model.spectrum_length,
     )
     assert bool(got.confined) == want["confined"]
     assert bool(got.solved)
@@ -47,7 +48,7 @@ def _compare(model: rt.FrictionModel, p: float, v: float, T: float, tau_s: float
             assert g == pytest.approx(w, rel=1e-6, abs=1e-300), f
 
 
-@settings(max_examples=25)
+@settings(max_examples=40)
 @given(
     D=st.floats(2.1, 2.9),
     xi_perp=st.floats(2e-4, 3e-3),
@@ -59,13 +60,29 @@ def _compare(model: rt.FrictionModel, p: float, v: float, T: float, tau_s: float
     T=st.floats(-10.0, 80.0),
     prefactor=st.sampled_from(["pi", "printed"]),
     b=st.floats(0.5, 2.0),
+    ell=st.sampled_from(["xi_perp", "xi_par", "sigma"]),
+    model_name=st.sampled_from(["eq8", "eq9"]),
 )
 def test_chain_matches_the_scipy_reference_on_random_points(
     D: float, xi_perp: float, ratio: float, s: float, z0: float, log_p: float,
-    log_v: float, T: float, prefactor: str, b: float,
+    log_v: float, T: float, prefactor: str, b: float, ell: str, model_name: str,
 ) -> None:  # fmt: skip
-    tr = rt.Track(D, xi_perp, xi_perp * ratio, summit_scale=s, summit_shift=z0 * xi_perp / 1.414)
-    model = rt.FrictionModel(tr, SBR, tau_s=2e6, b=b, hysteresis_prefactor=prefactor)
+    tr = rt.Track(
+        D,
+        xi_perp,
+        xi_perp * ratio,
+        summit_scale=s,
+        summit_shift=z0 * xi_perp / 1.414,
+        model=model_name,  # type: ignore[arg-type]
+    )
+    model = rt.FrictionModel(
+        tr,
+        SBR,
+        tau_s=2e6,
+        b=b,
+        hysteresis_prefactor=prefactor,
+        spectrum_length=ell,  # type: ignore[arg-type]
+    )
     _compare(model, 10**log_p, 10**log_v, T, 2e6)
 
 
@@ -107,7 +124,7 @@ def test_area_and_lambda_min_satisfy_the_identity_at_every_point_of_a_map(name: 
     D, xl = model.track.D, model.track.xi_par
     f0 = rt.gw(0.0, r.gap, model.distribution)
     lhs = r.contact_area**3 * (r.lambda_min / xl) ** (3 * D - 6)
-    rhs = 0.09 * math.pi / 808 * f0**3 * ((D - 2) / (D - 1)) ** 3
+    rhs = 0.09 / 808 * f0**3 * ((D - 2) / (D - 1)) ** 3
     assert np.max(np.abs(lhs / rhs - 1)) < 1e-10
 
 
@@ -125,7 +142,7 @@ def test_gap_and_lambda_min_leave_residuals_below_1e_10_in_eqs_13_and_15(name: s
     f0 = rt.gw(0.0, r.gap, model.distribution)
     D = tr.D
     rhs = (
-        0.09 * math.pi * sig_s**1.5 * (tr.xi_perp / tr.xi_par) * (2 * D - 4) / (2 * D - 2)
+        0.09 * sig_s**1.5 * (tr.xi_perp / tr.xi_par) * (2 * D - 4) / (2 * D - 2)
         * (g2 / g1) * f0 / f32
     )  # fmt: skip
     lhs = (r.lambda_min / tr.xi_par) ** (3 * D - 6)

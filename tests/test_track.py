@@ -152,16 +152,18 @@ def test_from_scan_composes_the_documented_pipeline(fit_module: Any) -> None:
     # The reference: the same steps by hand.
     d = rt.despike(rt.detrend(z))
     clean = rt.detrend(d.z)
-    fit = fit_module.fit_self_affine(
-        rt.height_difference_correlation(clean, dx, lags="log", n_lags=128)
-    )
+    hdc = rt.height_difference_correlation(clean, dx, lags="log", n_lags=128)
+    fit = fit_module.fit_self_affine(hdc, model="eq9")  # the friction chain's set ...
+    paper = fit_module.fit_self_affine(hdc)  # ... and the Eq. 8 fit beside it
     stats = rt.height_distribution(clean)
-    peaks = rt.summits(clean, dx, fit.xi_par)
+    peaks = rt.summits(clean, dx, paper.xi_par)  # summits over the Eq. 8 ξ∥
     assert d.removed == 2 and t.despiked is not None and t.despiked.removed == 2
     assert (t.D, t.xi_perp, t.xi_par) == (fit.D, fit.xi_perp, fit.xi_par)
-    assert t.descriptors == fit
+    assert t.descriptors == fit and t.descriptor_model == "eq9"
+    assert t.paper_descriptors == paper and paper.model == "eq8"
     assert t.sigma == stats.sigma  # the measured rms height ...
-    assert t.sigma_descriptors == pytest.approx(fit.xi_perp / math.sqrt(2))  # ... and ξ⊥/√2
+    # ... and that of the Eq. 9 descriptors, σ² = ∫S df = ξ⊥²(3.5 − D)
+    assert t.sigma_descriptors == pytest.approx(fit.xi_perp * math.sqrt(3.5 - fit.D))
     assert (t.skewness, t.kurtosis) == (stats.skewness, stats.kurtosis)
     assert t.heights is not None
     np.testing.assert_array_equal(t.heights, stats.samples)
@@ -224,9 +226,14 @@ def test_track_of_captif_profile(path: Path, fit_module: Any) -> None:
     if not hasattr(rt, "load_scan"):
         pytest.skip("rubbertrac_rs.load_scan is not available yet")
     t = rt.Track.from_scan(path)
-    # Measured (defaults): D = 2.30 / 2.37, ξ⊥ = 3.0 / 3.3 mm, ξ∥ = 6.0 / 6.1 mm,
-    # σ = 2.53 / 2.37 mm, skewness −0.22 / −0.51, s = 0.92 / 0.76, z_0 = 1.26 / 1.33 mm.
-    assert 2.0 < t.D < 3.0
+    # Measured (defaults, Eq. 9 set): D = 2.20 / 2.29, ξ⊥ = 1.9 / 2.1 mm, ξ∥ = 24.5 / 24.4 mm
+    # (Eq. 8 beside: 2.30 / 2.37, 3.0 / 3.3 mm, 6.0 / 6.1 mm), σ = 2.53 / 2.37 mm,
+    # skewness −0.22 / −0.51, s = 0.92 / 0.76, z_0 = 1.26 / 1.33 mm.
+    assert 2.0 < t.D < 3.0 and t.descriptor_model == "eq9"
+    p = t.paper_descriptors
+    assert p is not None and p.model == "eq8"
+    # Eq. 8's sharp corner fitted to a smooth bend: D larger, ξ∥ shorter (docs/model.md §1)
+    assert p.D > t.D and 2.0 < t.xi_par / p.xi_par < 8.0
     assert 2.0e-3 < t.sigma < 3.0e-3
     assert -1.0 < t.skewness < 0.0  # a chip seal: flat tops, deep gaps
     assert 0.5 < t.summit_scale < 1.0  # summits vary less than heights ...
@@ -237,13 +244,14 @@ def test_track_of_captif_profile(path: Path, fit_module: Any) -> None:
 
 def test_track_from_scan_passes_the_fit_model_through() -> None:
     z = rt.synthesize_profile(2.3, 1e-3, 4e-3, 2**15, 4e-5, rows=2, seed=3, model="eq9")
-    t8 = rt.Track.from_scan(z, 4e-5, despike=False)
-    t9 = rt.Track.from_scan(z, 4e-5, despike=False, model="eq9")
+    t8 = rt.Track.from_scan(z, 4e-5, despike=False, model="eq8")
+    t9 = rt.Track.from_scan(z, 4e-5, despike=False)  # the default: Eq. 9
     hdc = rt.height_difference_correlation(
         rt.detrend(z, kind="linear"), 4e-5, lags="log", n_lags=128
     )
     want = rt.fit_self_affine(hdc, model="eq9")
     assert t9.descriptors.model == "eq9" and t8.descriptors.model == "eq8"
+    assert t8.paper_descriptors == t8.descriptors and t9.paper_descriptors == t8.descriptors
     assert (t9.D, t9.xi_perp, t9.xi_par) == pytest.approx((want.D, want.xi_perp, want.xi_par))
 
 

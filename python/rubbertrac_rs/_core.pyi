@@ -1,5 +1,7 @@
 """Type stub of the compiled module ``rubbertrac_rs._core`` (hand-written; checked in tests)."""
 
+from typing import Literal
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -180,6 +182,9 @@ def gw(
 # (name, value) of every reading of MODEL.md (rubbertrac_core::readings)
 def readings() -> list[tuple[str, float]]: ...
 
+# (name, default) of every named reading (rubbertrac_core::readings::named)
+def named_readings() -> list[tuple[str, str]]: ...
+
 class FrictionKernel:
     # track = (D, xi_perp, xi_par, sigma, summit_scale, summit_shift); tau_kind "constant"
     # ([tau]) | "table" ([v..., tau...]) | "per_point" ([]); prefactor a name or None
@@ -193,6 +198,7 @@ class FrictionKernel:
         b: float,
         prefactor: str | None,
         prefactor_value: float,
+        spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = "xi_perp",
     ) -> None: ...
     # every field of the chain, arrays of the common length
     def evaluate(

@@ -1,11 +1,12 @@
-"""Kinetic friction μ_k = μ_hys + μ_adh of a compound on a track (MODEL.md §3–4, Eqs. 10–17)."""
+"""Kinetic friction μ_k = μ_hys + μ_adh of a compound on a track (docs/model.md §3–4,
+Eqs. 10–17)."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -47,6 +48,7 @@ _FLOAT_FIELDS = (
     "tau_s",
 )
 _BOOL_FIELDS = ("confined", "solved", "extrapolated")
+_SPECTRUM_LENGTHS = ("xi_perp", "xi_par", "sigma")
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,7 +62,8 @@ class FrictionResult:
     mu : ndarray
         μ_k = μ_hys + μ_adh (Eq. 10).
     mu_hys : ndarray
-        Hysteresis friction (Eq. 11 as MODEL.md §4 reduces it): c_H <δ> K/(σ0 ξ∥²).
+        Hysteresis friction (Eq. 11 as docs/model.md §4 reduces it): c_H <δ> K/(σ0 ℓ²), ℓ the
+        spectrum length (default ξ⊥).
     mu_adh : ndarray
         Adhesion friction (Eq. 16): (τ_s/σ0)(A_c/A_0).
     gap : ndarray
@@ -183,7 +186,7 @@ def _as_track(track: Any) -> Track:
 class FrictionModel:
     r"""μ_hys, μ_adh and μ_k of a compound on a track over load, speed and temperature.
 
-    The chain of MODEL.md §3–4 (Heinrich & Klüppel 2008, Eqs. 10–17), per point
+    The chain of docs/model.md §3–4 (Heinrich & Klüppel 2008, Eqs. 10–17), per point
     (σ0, v, T):
 
     1. ω_min = 2π v/ξ∥; Eq. 13, σ0 = 0.53 (ξ⊥/ξ∥) |G*(ω_min)| σ_s^(3/2) F^s_{3/2}(t_s), solved
@@ -192,17 +195,21 @@ class FrictionModel:
     3. λ_min from Eq. 15 by bracketed root finding in ln λ on (10⁻¹² ξ∥, ξ∥]; no root below
        ξ∥ → ``confined``;
     4. A_c/A_0 from Eq. 17;
-    5. μ_hys = c_H <δ> K/(σ0 ξ∥²), K = ∫_{1/ξ∥}^{1/λ_min} f S(f) G″(2π v f, T) df with the
+    5. μ_hys = c_H <δ> K/(σ0 ℓ²), K = ∫_{1/ξ∥}^{1/λ_min} f S(f) G″(2π v f, T) df with the
        Eq. 9 spectrum S(f) = k (f/f_min)^(2D−7), k = (3 − D) ξ⊥² ξ∥, by adaptive quadrature in
        ln f to 1e-11 relative;
     6. μ_adh = (τ_s/σ0)(A_c/A_0) (Eq. 16), μ_k = μ_hys + μ_adh (Eq. 10).
 
-    **Readings** (MODEL.md; all in ``rubbertrac_rs.READINGS`` /
+    **Readings** (docs/model.md; all in ``rubbertrac_rs.READINGS`` /
     ``rust/rubbertrac-core/src/readings.rs``): σ_s = s σ/ξ⊥; φ_s is the affine image of φ
-    (t = s t_s + z_0/σ); Eq. 15's lost symbol is π (0.09π); Eq. 17's two lost symbols are π
-    and cancel (808); S(ω) in Eq. 11 is the spectrum of the height normalised by ξ∥, so the
-    prefactor c_H is a choice: ``"pi"`` (c_H = π, default) or ``"printed"`` (1/(4π), the
-    printed 1/(2(2π)²) with S(ω) = S(f)/(2π v ξ∥²)), or a number.
+    (t = s t_s + z_0/σ); Eq. 15's constant is 0.09 and Eq. 17's is 808 (no lost constants:
+    the lost glyphs are σ_s and ξ); S(ω) in Eq. 11 is the spectrum of the height in units of a
+    length ℓ, ``spectrum_length`` = ``"xi_perp"`` (ℓ = ξ⊥, default), ``"xi_par"`` or
+    ``"sigma"``; the prefactor c_H is ``"pi"`` (c_H = π, default) or ``"printed"`` (1/(4π),
+    the printed 1/(2(2π)²) with S(ω) = S(f)/(2π v ℓ²)), or a number. The track should carry
+    the spectrum-consistent (Eq. 9) descriptors, as :meth:`Track.from_scan` gives by
+    default: Eq. 11 integrates the Eq. 9 spectrum of the descriptors, and Eq. 8 descriptors
+    overstate it (about 19× at 1 mm on the paper's blunt asphalt).
 
     Parameters
     ----------
@@ -219,6 +226,8 @@ class FrictionModel:
         Penetration factor of Eq. 12, > 0 (a calibration constant).
     hysteresis_prefactor : {"pi", "printed"} or float
         c_H, by name or by value (> 0).
+    spectrum_length : {"xi_perp", "xi_par", "sigma"}
+        ℓ of Eq. 11 **[reading]**: ξ⊥ (default), ξ∥ or the track's rms height σ.
 
     Examples
     --------
@@ -237,6 +246,7 @@ class FrictionModel:
     tau_s: Any
     b: float
     hysteresis_prefactor: str | float
+    spectrum_length: str
     distribution: HeightDistribution
     _kernel: _core.FrictionKernel
     _tau_callable: Callable[[NDArray[np.float64]], Any] | None
@@ -249,8 +259,14 @@ class FrictionModel:
         tau_s: Any,
         b: float = 1.0,
         hysteresis_prefactor: str | float = "pi",
+        spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = "xi_perp",
     ) -> None:
         tr = _as_track(track)
+        if not (isinstance(spectrum_length, str) and spectrum_length in _SPECTRUM_LENGTHS):
+            raise InvalidParameterError(
+                f"spectrum_length must be one of {', '.join(map(repr, _SPECTRUM_LENGTHS))}, "
+                f"got {spectrum_length!r}"
+            )
         if not isinstance(material, MasterCurve):
             raise InvalidParameterError(
                 f"material must be a MasterCurve, got {type(material).__name__}"
@@ -288,8 +304,9 @@ class FrictionModel:
             tr.summit_shift,
         )
         self._kernel = _core.FrictionKernel(
-            params, dist._kernel, material._kernel, kind, values, bb, name, value
+            params, dist._kernel, material._kernel, kind, values, bb, name, value, spectrum_length
         )
+        self.spectrum_length = spectrum_length
         self.track, self.material, self.tau_s, self.b = tr, material, tau_s, bb
         self.hysteresis_prefactor = hysteresis_prefactor if name is None else name
         self.distribution = dist
@@ -606,7 +623,8 @@ class FrictionModel:
     def __repr__(self) -> str:
         return (
             f"FrictionModel({self.track!r}, {self.material!r}, tau_s={self.tau_s!r}, b={self.b}, "
-            f"hysteresis_prefactor={self.hysteresis_prefactor!r})"
+            f"hysteresis_prefactor={self.hysteresis_prefactor!r}, "
+            f"spectrum_length={self.spectrum_length!r})"
         )
 
 

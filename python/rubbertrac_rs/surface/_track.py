@@ -1,4 +1,4 @@
-"""A road track as the friction model sees it (MODEL.md §1 and §3): descriptors, φ, φ_s."""
+"""A road track as the friction model sees it (docs/model.md §1 and §3): descriptors, φ, φ_s."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
+from rubbertrac_rs._readings import FRICTION_DESCRIPTORS, SUMMIT_WINDOW_DESCRIPTORS
 from rubbertrac_rs._validation import as_float_array, as_profiles, finite, positive, positive_int
 from rubbertrac_rs.surface._distribution import (
     HeightStatistics,
@@ -38,10 +39,21 @@ _DETREND_KINDS = ("mean", "linear", "polynomial", "plane")
 
 
 class Track:
-    r"""A road track for the friction model: (D, ξ⊥, ξ∥, φ, φ_s, s, z_0) of MODEL.md §3.
+    r"""A road track for the friction model: (D, ξ⊥, ξ∥, φ, φ_s, s, z_0) of docs/model.md §3.
 
     Build one from measured heights with :meth:`from_scan` (everything measured), or from
     known descriptors with the constructor.
+
+    **Which descriptors [reading]** (docs/model.md §1): Eqs. 11–17 consume the track's
+    *spectrum*, so the friction chain should get the spectrum-consistent set — the
+    descriptors whose Eq. 9 spectrum reproduces the measured one (``model="eq9"``).
+    :meth:`from_scan` fits that set by default and keeps the Eq. 8 corner fit (the paper's
+    way to report a track, Fig. 3) beside it as :attr:`paper_descriptors`. The constructor
+    defaults to ``model="eq8"`` because published descriptors (e.g. the paper's blunt
+    asphalt, 2.35, 1.18 mm, 4.2 mm) are Eq. 8 fits; fed to Eq. 11 they overstate the
+    spectrum (about 19× at 1 mm on the blunt asphalt, whose Eq. 9 set is 2.22, 0.78 mm,
+    14.3 mm) and narrow the excitation windows by about two decades.
+    :attr:`descriptor_model` says which set a track carries.
 
     Parameters
     ----------
@@ -64,8 +76,9 @@ class Track:
         z_0 in metres above the mean plane, finite.
     model : {"eq8", "eq9"}
         The C_z model the descriptors belong to (see :func:`~rubbertrac_rs.fit_self_affine`):
-        it sets σ from the plateau, ξ⊥/√2 for Eq. 8 and ξ⊥ √(½ + 3 − D) for the C_z implied by
-        Eq. 9.
+        ``"eq8"`` (default: published descriptors are Eq. 8 fits) or ``"eq9"`` (the
+        spectrum-consistent set the friction chain should take). It sets σ from the plateau,
+        ξ⊥/√2 for Eq. 8 and ξ⊥ √(3.5 − D) for Eq. 9 (σ² = ∫S df).
 
     Attributes
     ----------
@@ -74,13 +87,20 @@ class Track:
     descriptors : SelfAffine
         The same as a :class:`~rubbertrac_rs.SelfAffine` (the fit itself, with its errors and
         lag range, for a track from a scan).
+    descriptor_model : str
+        ``"eq8"`` or ``"eq9"``: which descriptor set the track carries (and the friction
+        model uses).
+    paper_descriptors : SelfAffine or None
+        For a track from a scan, the Eq. 8 corner fit of the same C_z (the paper's Fig. 3
+        descriptors, for reporting); None for a track built from descriptors.
     sigma : float
         rms height σ (m) used with φ: ξ⊥/√2 for a track built from descriptors; for a track
         from a scan, the **measured** rms of the heights (which also sets the normalised gap
         t = d/σ). The two differ when the fitted plateau is not exactly 2σ²: see
         :attr:`sigma_descriptors`.
     sigma_descriptors : float
-        ξ⊥/√2 (m), the rms height implied by the descriptors (Eq. 8's plateau).
+        The rms height implied by the descriptors (m): ξ⊥/√2 for Eq. 8's plateau, ξ⊥ √(3.5 − D)
+        for Eq. 9.
     heights : ndarray of float64 or None
         Samples of φ with zero mean and unit variance (read-only), or None for a Gaussian φ.
     skewness, kurtosis : float
@@ -132,6 +152,7 @@ class Track:
     height_statistics: HeightStatistics | None
     summit_statistics: Summits | None
     despiked: Despiked | None
+    paper_descriptors: SelfAffine | None
     _descriptors: SelfAffine | None
 
     def __init__(
@@ -168,6 +189,7 @@ class Track:
             height_statistics=None,
             summit_statistics=None,
             despiked=None,
+            paper_descriptors=None,
         )
 
     def _set(self, *, descriptors: SelfAffine | None, **fields: Any) -> None:
@@ -193,8 +215,13 @@ class Track:
         return self._descriptors
 
     @property
+    def descriptor_model(self) -> str:
+        """``"eq8"`` or ``"eq9"``: the C_z model of the descriptors this track carries."""
+        return self.descriptors.model
+
+    @property
     def summit_sigma_s(self) -> float:
-        """σ_s = s σ/ξ⊥ (dimensionless; MODEL.md §3 [reading])."""
+        """σ_s = s σ/ξ⊥ (dimensionless; docs/model.md §3 [reading])."""
         return self.summit_scale * self.sigma / self.xi_perp
 
     @property
@@ -212,7 +239,7 @@ class Track:
         detrend: Literal["mean", "linear", "polynomial", "plane"] | None = "linear",
         degree: int | None = None,
         lag_range: tuple[float, float] | None = None,
-        model: Literal["eq8", "eq9"] = "eq8",
+        model: Literal["eq8", "eq9"] = FRICTION_DESCRIPTORS,  # type: ignore[assignment]
         n_lags: int = 128,
         summit_window: float | None = None,
         bins: int = 100,
@@ -227,10 +254,14 @@ class Track:
            dropouts;
         3. ``detrend`` again on the cleaned heights (the spikes biased the first fit);
         4. :func:`height_difference_correlation` on ``n_lags`` log-spaced lags and
-           :func:`~rubbertrac_rs.fit_self_affine` (Eq. 8, or the C_z implied by Eq. 9 with
-           ``model="eq9"``) over ``lag_range`` → D, ξ⊥, ξ∥;
+           :func:`~rubbertrac_rs.fit_self_affine` over ``lag_range``: the C_z implied by
+           Eq. 9 (default ``model="eq9"``, the spectrum-consistent descriptors the friction
+           chain takes, docs/model.md §1 [reading]) → D, ξ⊥, ξ∥; and the Eq. 8 corner fit of
+           the same C_z → :attr:`paper_descriptors` (the paper's Fig. 3 way to report it);
         5. :func:`height_distribution` → σ, skewness, φ samples;
-        6. :func:`summits` over windows of ξ∥ (or ``summit_window``) → s, z_0.
+        6. :func:`summits` over windows of the Eq. 8 ξ∥ (``paper_descriptors.xi_par``, the
+           lag where C_z reaches its plateau; or ``summit_window``) → s, z_0
+           (docs/model.md §1 [reading], ``SUMMIT_WINDOW_DESCRIPTORS``).
 
         Parameters
         ----------
@@ -250,14 +281,17 @@ class Track:
             Degree for ``detrend="polynomial"``.
         lag_range : (float, float), optional
             Lags (m) of the fit; default :func:`~rubbertrac_rs.fit_self_affine`'s.
-        model : {"eq8", "eq9"}
-            C_z model of the fit (see :func:`~rubbertrac_rs.fit_self_affine`): the paper's
-            Eq. 8 (default, comparable with published descriptors) or the C_z implied by
-            Eq. 9's spectrum, whose topothesy k then describes the measured spectrum.
+        model : {"eq9", "eq8"}
+            C_z model of the descriptors the track carries (see
+            :func:`~rubbertrac_rs.fit_self_affine`): the C_z implied by Eq. 9's spectrum
+            (default: its topothesy k describes the measured spectrum, as Eq. 11 needs) or
+            the paper's Eq. 8 (comparable with published descriptors; also always available
+            as :attr:`paper_descriptors`).
         n_lags : int
             Number of log-spaced lags of C_z given to the fit.
         summit_window : float, optional
-            Summit window in metres; default the fitted ξ∥ (MODEL.md §1 [reading]).
+            Summit window in metres; default the ξ∥ of the Eq. 8 fit (docs/model.md §1
+            [reading]).
         bins : int
             Histogram bins of ``height_statistics``.
 
@@ -265,7 +299,8 @@ class Track:
         -------
         Track
             With ``sigma`` the measured rms height, ``heights`` the measured φ samples,
-            ``summit_scale``/``summit_shift`` measured, ``descriptors`` the fit.
+            ``summit_scale``/``summit_shift`` measured, ``descriptors`` the fit of ``model``,
+            ``paper_descriptors`` the Eq. 8 fit.
 
         Raises
         ------
@@ -283,6 +318,7 @@ class Track:
                 f"detrend must be 'mean', 'linear', 'polynomial', 'plane' or None, got {detrend!r}"
             )
         z, step = _heights_and_step(scan, dx)
+        given_window = None if summit_window is None else positive("summit_window", summit_window)
         if detrend is not None:
             z = _detrend(z, detrend, degree)
         spikes: Despiked | None = None
@@ -309,7 +345,9 @@ class Track:
             z, step, lags="log", n_lags=positive_int("n_lags", n_lags, minimum=8)
         )
         fit = fit_self_affine(hdc, lag_range=lag_range, model=model)
-        window = fit.xi_par if summit_window is None else positive("summit_window", summit_window)
+        paper = fit if model == "eq8" else fit_self_affine(hdc, lag_range=lag_range, model="eq8")
+        window_fit = paper if SUMMIT_WINDOW_DESCRIPTORS == "eq8" else fit
+        window = window_fit.xi_par if given_window is None else given_window
         length = n * step
         if round(window / step) > n:
             raise InsufficientDataError(
@@ -343,6 +381,7 @@ class Track:
             height_statistics=stats,
             summit_statistics=peaks,
             despiked=spikes,
+            paper_descriptors=paper,
         )
         return track
 
@@ -350,10 +389,11 @@ class Track:
         phi = "Gaussian" if self.heights is None else f"{self.heights.size} samples"
         extra = ""
         if not math.isclose(self.sigma, self.sigma_descriptors, rel_tol=1e-9):
-            extra = f" (ξ⊥/√2 = {self.sigma_descriptors:.4g} m)"
+            extra = f" (descriptors: {self.sigma_descriptors:.4g} m)"
         return (
             f"Track(D={self.D:.4g}, xi_perp={self.xi_perp:.4g} m, xi_par={self.xi_par:.4g} m, "
-            f"sigma={self.sigma:.4g} m{extra}, phi={phi}, skewness={self.skewness:.3g}, "
+            f"model={self.descriptor_model!r}, sigma={self.sigma:.4g} m{extra}, phi={phi}, "
+            f"skewness={self.skewness:.3g}, "
             f"s={self.summit_scale:.4g}, z0={self.summit_shift:.4g} m)"
         )
 

@@ -13,27 +13,36 @@ use crate::error::{Error, Result};
 /// Eq. 13: σ0 = [`EQ13_PREFACTOR`] (ξ⊥/ξ∥) |G*(ω_min)| σ_s^(3/2) F^s_{3/2}(t_s) (as printed).
 pub const EQ13_PREFACTOR: f64 = 0.53;
 
-/// Eq. 15 **[reading: the lost symbol is π]**: (λ_min/ξ∥)^(3D−6) = 0.09 π σ_s^(3/2) (ξ⊥/ξ∥)
-/// ((2D−4)/(2D−2)) (|G*(λ_min)|/|G*(ξ∥)|) F_0(t)/F^s_{3/2}(t_s). This is the factor 0.09 π.
-pub const EQ15_PREFACTOR: f64 = 0.09 * PI;
+/// Eq. 15 **[reading: no lost constant]**: (λ_min/ξ∥)^(3D−6) = 0.09 σ_s^(3/2) (ξ⊥/ξ∥)
+/// ((2D−4)/(2D−2)) (|G*(λ_min)|/|G*(ξ∥)|) F_0(t)/F^s_{3/2}(t_s). This is the factor 0.09.
+///
+/// The extracted text reads "0.09", one lost glyph, "s3/2": that glyph is the σ of σ_s^(3/2),
+/// exactly as in Eq. 13's "|G*(ω_min)|", lost glyph, "s3/2" (an earlier reading took it for π; see
+/// docs/model.md §3). With it, (A_c/A_0)³ (λ_min/ξ∥)^(3D−6) = (0.09/808) F_0³ ((D−2)/(D−1))³
+/// holds identically.
+pub const EQ15_PREFACTOR: f64 = 0.09;
 
-/// Eq. 17 **[reading: both lost symbols are π, they cancel]**: (A_c/A_0)³ = (2D−4)² ξ∥ F_0²
-/// F^s_{3/2} |G*(ξ∥)| / (808 σ_s^(3/2) (2D−2)² ξ⊥ |G*(λ_min)|). This is the 808.
+/// Eq. 17 **[reading: no lost constant; the lost glyphs are σ_s and ξ, as in Eq. 15]**:
+/// (A_c/A_0)³ = (2D−4)² ξ∥ F_0² F^s_{3/2} |G*(ξ∥)| / (808 σ_s^(3/2) (2D−2)² ξ⊥ |G*(λ_min)|).
+/// This is the 808.
 pub const EQ17_DENOMINATOR: f64 = 808.0;
 
 /// Eq. 12: <δ> = b σ F_1(t); the default b (a calibration constant: Eq. 12 is a proportionality).
 pub const DEFAULT_PENETRATION_FACTOR: f64 = 1.0;
 
-/// The prefactor c_H of μ_hys = c_H <δ> K/(σ0 ξ∥²) (Eq. 11 as MODEL.md §4 reduces it), by name.
+/// The prefactor c_H of μ_hys = c_H <δ> K/(σ0 ℓ²) (Eq. 11 as docs/model.md §4 reduces it), by
+/// name.
 ///
-/// **[reading]** S(ω) in Eq. 11 is the spectrum of the height normalised by ξ∥; the seed's
-/// normalisation of it is not recoverable.
+/// **[reading]** As printed Eq. 11 is not dimensionless: S(ω) is the spectrum of the height
+/// normalised by a length ℓ ([`SpectrumLength`]), and its prefactor is not recoverable from the
+/// extracted text.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum HysteresisPrefactor {
-    /// `"pi"` (default): c_H = π. With a representative filled SBR on the paper's blunt asphalt
-    /// it gives μ_hys ≈ 0.1–0.2 near 1 m/s, the order reported for tread compounds.
+    /// `"pi"` (default): c_H = π. With ℓ = ξ⊥ and the spectrum-consistent descriptors of the
+    /// paper's blunt asphalt it gives μ_hys ≈ 0.5 at 0.01 m/s and ≈ 1.4 at 1 m/s (0.3 MPa,
+    /// 20 °C, the representative filled E-SBR): the paper's Sect. 3 ratio of about 3.
     Pi,
-    /// `"printed"`: the printed 1/(2(2π)²) with S(ω) = S(f)/(2π v ξ∥²), i.e. c_H = 1/(4π).
+    /// `"printed"`: the printed 1/(2(2π)²) with S(ω) = S(f)/(2π v ℓ²), i.e. c_H = 1/(4π).
     Printed,
     /// `"custom"`: any c_H > 0 given by value.
     Custom(f64),
@@ -75,6 +84,64 @@ impl HysteresisPrefactor {
     }
 }
 
+/// The length ℓ that normalises the height spectrum in Eq. 11, μ_hys = c_H <δ> K/(σ0 ℓ²),
+/// by name **[reading]** (docs/model.md §4).
+///
+/// As printed, Eq. 11 carries a length² too many: the spectrum is that of the height in units
+/// of ℓ. The default ℓ = ξ⊥ (heights in units of the roughness amplitude) gives, with the
+/// spectrum-consistent descriptors, the paper's Sect. 3 statements all at once (windows of
+/// about 5 and 4 decades at 0.01 and 1 m/s, μ_hys ratio about 3). ℓ = ξ∥ (an earlier reading)
+/// gives μ_hys about 300× smaller with those descriptors; ℓ = σ multiplies μ_hys by ξ⊥²/σ²,
+/// 1/(3.5 − D) for the Eq. 9 descriptors (σ² = ξ⊥²(3.5 − D)) and 2 for Eq. 8's (σ² = ξ⊥²/2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SpectrumLength {
+    /// `"xi_perp"` (default): ℓ = ξ⊥.
+    #[default]
+    XiPerp,
+    /// `"xi_par"`: ℓ = ξ∥.
+    XiPar,
+    /// `"sigma"`: ℓ = σ, the rms height of the track.
+    Sigma,
+}
+
+impl SpectrumLength {
+    /// The names accepted by [`SpectrumLength::parse`], the default first.
+    pub const NAMES: [&'static str; 3] = ["xi_perp", "xi_par", "sigma"];
+
+    /// The length named `name`.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "xi_perp" => Ok(Self::XiPerp),
+            "xi_par" => Ok(Self::XiPar),
+            "sigma" => Ok(Self::Sigma),
+            _ => Err(Error::parameter(
+                "spectrum_length",
+                format!("{name:?}"),
+                "\"xi_perp\", \"xi_par\" or \"sigma\"",
+            )),
+        }
+    }
+
+    /// The name of this length (an element of [`SpectrumLength::NAMES`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::XiPerp => "xi_perp",
+            Self::XiPar => "xi_par",
+            Self::Sigma => "sigma",
+        }
+    }
+
+    /// ℓ (m) for a track with ξ⊥, ξ∥ and rms height σ (m).
+    #[inline]
+    pub fn length(self, xi_perp: f64, xi_par: f64, sigma: f64) -> f64 {
+        match self {
+            Self::XiPerp => xi_perp,
+            Self::XiPar => xi_par,
+            Self::Sigma => sigma,
+        }
+    }
+}
+
 /// σ_s of Eqs. 13, 15, 17 **[reading]**: dimensionless, the summit rms height divided by ξ⊥,
 /// σ_s = s σ/ξ⊥ (`summit_scale` s, rms height σ in metres).
 #[inline]
@@ -90,7 +157,12 @@ pub fn gap_from_summit_gap(summit_gap: f64, summit_scale: f64, summit_shift: f64
     summit_scale * summit_gap + summit_shift / sigma
 }
 
-/// Every reading as (name, value) for the Python layer's `READINGS`.
+/// The named (non-numeric) readings and their defaults as (name, value) for `READINGS`.
+pub fn named() -> Vec<(&'static str, &'static str)> {
+    vec![("spectrum_length", SpectrumLength::default().name()), ("hysteresis_prefactor", "pi")]
+}
+
+/// Every numeric reading as (name, value) for the Python layer's `READINGS`.
 pub fn table() -> Vec<(&'static str, f64)> {
     vec![
         ("eq13_prefactor", EQ13_PREFACTOR),

@@ -1,12 +1,14 @@
-//! Binding of `rubbertrac_core::contact` and `rubbertrac_core::friction` (MODEL.md §2–4):
+//! Binding of `rubbertrac_core::contact` and `rubbertrac_core::friction` (docs/model.md §2–4):
 //! height distributions, Greenwood–Williamson functions and the friction model.
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rubbertrac_core::contact::{HeightDistribution, Shape, TrackParams};
-use rubbertrac_core::friction::{FrictionModel, ShearStrength};
-use rubbertrac_core::readings::{table as readings_table, HysteresisPrefactor};
+use rubbertrac_core::friction::{FrictionModel, ModelOptions, ShearStrength};
+use rubbertrac_core::readings::{
+    named as named_readings_table, table as readings_table, HysteresisPrefactor, SpectrumLength,
+};
 
 use crate::arrays::slice1;
 use crate::errors::to_py;
@@ -86,10 +88,16 @@ fn gw<'py>(
     Ok(out.into_pyarray(py))
 }
 
-/// Every reading of MODEL.md as (name, value) pairs.
+/// Every numeric reading of docs/model.md as (name, value) pairs.
 #[pyfunction]
 fn readings() -> Vec<(&'static str, f64)> {
     readings_table()
+}
+
+/// The named readings (choices by name) and their defaults as (name, value) pairs.
+#[pyfunction]
+fn named_readings() -> Vec<(&'static str, &'static str)> {
+    named_readings_table()
 }
 
 /// A compound on a track, ready to evaluate friction maps (Eqs. 10–17).
@@ -102,9 +110,9 @@ pub struct FrictionKernel {
 impl FrictionKernel {
     /// The model. `track` = (D, ξ⊥, ξ∥, σ, s, z_0); `tau` = ("constant", [τ]) |
     /// ("table", [v..., τ...]) | ("per_point", []); `prefactor` = name or None with
-    /// `prefactor_value`.
+    /// `prefactor_value`; `spectrum_length` the name of ℓ in Eq. 11.
     #[new]
-    #[pyo3(signature = (track, distribution, material, tau_kind, tau_values, b, prefactor, prefactor_value))]
+    #[pyo3(signature = (track, distribution, material, tau_kind, tau_values, b, prefactor, prefactor_value, spectrum_length="xi_perp"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -116,6 +124,7 @@ impl FrictionKernel {
         b: f64,
         prefactor: Option<&str>,
         prefactor_value: f64,
+        spectrum_length: &str,
     ) -> PyResult<Self> {
         let tp = TrackParams::new(track.0, track.1, track.2, track.3, track.4, track.5).map_err(to_py)?;
         let tv = slice1("tau_s", &tau_values)?;
@@ -138,9 +147,11 @@ impl FrictionKernel {
             None => HysteresisPrefactor::custom(prefactor_value),
         }
         .map_err(to_py)?;
+        let ell = SpectrumLength::parse(spectrum_length).map_err(to_py)?;
+        let options = ModelOptions { b, prefactor: pf, spectrum_length: ell };
         let dist = distribution.inner.clone();
         let curve = material.curve().clone();
-        let inner = py.detach(|| FrictionModel::new(tp, &dist, curve, tau, b, pf)).map_err(to_py)?;
+        let inner = py.detach(|| FrictionModel::new(tp, &dist, curve, tau, options)).map_err(to_py)?;
         Ok(FrictionKernel { inner })
     }
 
@@ -196,5 +207,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<FrictionKernel>()?;
     m.add_function(wrap_pyfunction!(gw, m)?)?;
     m.add_function(wrap_pyfunction!(readings, m)?)?;
+    m.add_function(wrap_pyfunction!(named_readings, m)?)?;
     Ok(())
 }

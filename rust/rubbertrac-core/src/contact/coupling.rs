@@ -1,20 +1,20 @@
-//! The contact chain at one point (Eqs. 12, 13, 15, 17 as MODEL.md §3 reads them).
+//! The contact chain at one point (Eqs. 12, 13, 15, 17 as docs/model.md §3 reads them).
 //!
 //! Given a track, the summit gap t_s from Eq. 13 ([`crate::contact::gap`]) and the compound's
 //! |G*| at the sliding velocity v and temperature T:
 //!
 //! * t = s t_s + z_0/σ ([`crate::readings::gap_from_summit_gap`]);
 //! * penetration <δ> = b σ F_1(t) (Eq. 12);
-//! * λ_min from Eq. 15 **[reading: the lost symbol is π]**, with x = ln(λ/ξ∥) ≤ 0:
+//! * λ_min from Eq. 15 **[reading: no lost constant, 0.09]**, with x = ln(λ/ξ∥) ≤ 0:
 //!   h(x) = (3D − 6) x − ln(C Q) − ln(|G*(ω_min e^(−x))|/|G*(ω_min)|) = 0,
-//!   C = 0.09 π σ_s^(3/2) (ξ⊥/ξ∥)(2D − 4)/(2D − 2), Q = F_0(t)/F^s_{3/2}(t_s).
+//!   C = 0.09 σ_s^(3/2) (ξ⊥/ξ∥)(2D − 4)/(2D − 2), Q = F_0(t)/F^s_{3/2}(t_s).
 //!   h(0) = −ln(C Q): for C Q ≥ 1 no root lies below ξ∥ and the contact is **confined** to the
 //!   largest scale (λ_min = ξ∥, an empty excitation window: flagged). Otherwise h is
 //!   increasing wherever |G*| increases with ω (dh/dx = 3D − 6 + d ln|G*|/d ln ω), so the root
 //!   lies in [ln(C Q)/(3D − 6), 0] and is unique; if |G*| falls somewhere the bracket is widened
 //!   downwards in half decades to λ_floor = [`CONTACT_LAMBDA_FLOOR_RATIO`] ξ∥ (the first sign
 //!   change found from ξ∥ down brackets the root). Brent's method in x.
-//! * A_c/A_0 from Eq. 17 **[reading: both lost symbols are π]**.
+//! * A_c/A_0 from Eq. 17 **[reading: no lost constant, 808]**.
 
 use std::f64::consts::PI;
 
@@ -27,7 +27,7 @@ use crate::tolerances::{
     CONTACT_BRACKET_STEP, CONTACT_FTOL, CONTACT_LAMBDA_FLOOR_RATIO, CONTACT_MAX_ITER, CONTACT_XTOL,
 };
 
-/// The track as the contact chain sees it (MODEL.md §3): lengths in metres.
+/// The track as the contact chain sees it (docs/model.md §3): lengths in metres.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrackParams {
     /// Fractal dimension D in (2, 3).
@@ -80,7 +80,7 @@ impl TrackParams {
         (EQ13_PREFACTOR * self.xi_perp / self.xi_par).ln() + 1.5 * self.sigma_s().ln()
     }
 
-    /// ln C of Eq. 15: C = 0.09 π σ_s^(3/2) (ξ⊥/ξ∥)(2D − 4)/(2D − 2).
+    /// ln C of Eq. 15: C = 0.09 σ_s^(3/2) (ξ⊥/ξ∥)(2D − 4)/(2D − 2).
     pub fn ln_eq15_factor(&self) -> f64 {
         (EQ15_PREFACTOR * self.xi_perp / self.xi_par * (2.0 * self.d - 4.0) / (2.0 * self.d - 2.0)).ln()
             + 1.5 * self.sigma_s().ln()

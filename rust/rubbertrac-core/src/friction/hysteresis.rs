@@ -1,7 +1,7 @@
-//! Hysteresis friction (Eq. 11 as MODEL.md §4 reduces it):
+//! Hysteresis friction (Eq. 11 as docs/model.md §4 reduces it):
 //!
 //! ```text
-//! μ_hys = c_H <δ> K / (σ0 ξ∥²),   K = ∫_{1/ξ∥}^{1/λ_min} f S(f) G″(2π v f, T) df,
+//! μ_hys = c_H <δ> K / (σ0 ℓ²),   K = ∫_{1/ξ∥}^{1/λ_min} f S(f) G″(2π v f, T) df,
 //! ```
 //!
 //! with the Eq. 9 spectrum S(f) = k (f/f_min)^(2D−7), k = (3 − D) ξ⊥² ξ∥, f_min = 1/ξ∥. In
@@ -9,7 +9,8 @@
 //! U = ln(ξ∥/λ_min): integrated in panels of [`HYSTERESIS_PANEL`] (a quarter decade), each by
 //! adaptive Gauss–Kronrod to [`HYSTERESIS_RTOL`] (the integrand is positive, so the sum meets
 //! the same relative tolerance). Kinks of a tabulated master curve are found by the adaptive
-//! bisection. c_H is a **[reading]** ([`crate::readings::HysteresisPrefactor`]).
+//! bisection. c_H and ℓ are **[readings]** ([`crate::readings::HysteresisPrefactor`],
+//! [`crate::readings::SpectrumLength`]; default c_H = π, ℓ = ξ⊥).
 
 use crate::contact::coupling::{Excitation, TrackParams};
 use crate::error::{Error, Result};
@@ -89,8 +90,8 @@ impl<'a> Integrand<'a> {
     }
 }
 
-/// μ_hys = c_H <δ> K/(σ0 ξ∥²).
+/// μ_hys = c_H <δ> K/(σ0 ℓ²), ℓ the spectrum length (m).
 #[inline]
-pub fn mu_hys(c_h: f64, penetration: f64, k: f64, pressure: f64, xi_par: f64) -> f64 {
-    c_h * penetration * k / (pressure * xi_par * xi_par)
+pub fn mu_hys(c_h: f64, penetration: f64, k: f64, pressure: f64, length: f64) -> f64 {
+    c_h * penetration * k / (pressure * length * length)
 }

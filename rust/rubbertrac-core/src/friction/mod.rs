@@ -1,6 +1,6 @@
-//! Friction of a compound on a track (MODEL.md §4, Eqs. 10, 11, 16 of the paper).
+//! Friction of a compound on a track (docs/model.md §4, Eqs. 10, 11, 16 of the paper).
 //!
-//! * [`hysteresis`] — K of Eq. 11 and μ_hys = c_H <δ> K/(σ0 ξ∥²).
+//! * [`hysteresis`] — K of Eq. 11 and μ_hys = c_H <δ> K/(σ0 ℓ²).
 //! * [`adhesion`] — the interfacial shear strength τ_s(v) and μ_adh = (τ_s/σ0)(A_c/A_0) (Eq. 16).
 //! * [`model`] — μ_k = μ_hys + μ_adh (Eq. 10) over broadcast (σ0, v, T) maps, in parallel,
 //!   with the work shared by the points of one (v, T) done once.
@@ -10,4 +10,4 @@ pub mod hysteresis;
 pub mod model;
 
 pub use adhesion::ShearStrength;
-pub use model::{FrictionMap, FrictionModel};
+pub use model::{FrictionMap, FrictionModel, ModelOptions};

@@ -20,8 +20,30 @@ use crate::error::{Error, Result};
 use crate::friction::adhesion::{mu_adh, ShearStrength};
 use crate::friction::hysteresis::{mu_hys, Integrand};
 use crate::material::{MasterCurve, Source};
-use crate::readings::HysteresisPrefactor;
+use crate::readings::{HysteresisPrefactor, SpectrumLength};
 use crate::tolerances::HYSTERESIS_TABLE_MIN_POINTS;
+
+/// The choices of the chain that are not the track, the compound or τ_s: the calibration
+/// constant b of Eq. 12 and the two readings of Eq. 11.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelOptions {
+    /// Penetration factor b of Eq. 12 (finite, > 0).
+    pub b: f64,
+    /// c_H of Eq. 11.
+    pub prefactor: HysteresisPrefactor,
+    /// ℓ of Eq. 11.
+    pub spectrum_length: SpectrumLength,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        ModelOptions {
+            b: crate::readings::DEFAULT_PENETRATION_FACTOR,
+            prefactor: HysteresisPrefactor::Pi,
+            spectrum_length: SpectrumLength::default(),
+        }
+    }
+}
 
 /// A compound on a track, ready to evaluate friction maps.
 #[derive(Debug, Clone)]
@@ -32,6 +54,7 @@ pub struct FrictionModel {
     tau: ShearStrength,
     b: f64,
     prefactor: HysteresisPrefactor,
+    spectrum_length: f64,
 }
 
 /// Every field of the chain per point (each of length n).
@@ -86,20 +109,28 @@ fn at(a: &[f64], i: usize) -> f64 {
 
 impl FrictionModel {
     /// The model of `track` with height distribution `dist` (φ in units of σ, zero mean and unit
-    /// variance), compound `curve`, shear strength `tau`, penetration factor `b` (> 0) and
-    /// hysteresis prefactor `prefactor`.
+    /// variance), compound `curve`, shear strength `tau` and the `options` (b, c_H, ℓ).
     pub fn new(
         track: TrackParams,
         dist: &HeightDistribution,
         curve: MasterCurve,
         tau: ShearStrength,
-        b: f64,
-        prefactor: HysteresisPrefactor,
+        options: ModelOptions,
     ) -> Result<Self> {
+        let b = options.b;
         if !(b.is_finite() && b > 0.0) {
             return Err(Error::parameter("b", b, "finite and > 0"));
         }
-        Ok(FrictionModel { track, gap: GapSolver::new(dist), curve, tau, b, prefactor })
+        let ell = options.spectrum_length.length(track.xi_perp, track.xi_par, track.sigma);
+        Ok(FrictionModel {
+            track,
+            gap: GapSolver::new(dist),
+            curve,
+            tau,
+            b,
+            prefactor: options.prefactor,
+            spectrum_length: ell,
+        })
     }
 
     /// The track.
@@ -255,7 +286,7 @@ impl FrictionModel {
             let u = if pt.c.confined { 0.0 } else { (self.track.xi_par / pt.c.lambda_min).ln() };
             let integrand = Integrand::new(&self.track, &self.curve, groups[g].0);
             pt.k = integrand.k(u, tables[g].as_deref())?;
-            pt.mu_hys = mu_hys(c_h, pt.penetration, pt.k, p, self.track.xi_par);
+            pt.mu_hys = mu_hys(c_h, pt.penetration, pt.k, p, self.spectrum_length);
             pt.mu_adh = mu_adh(pt.tau, p, pt.c.contact_area);
             Ok(())
         })?;

@@ -12,7 +12,7 @@ fn sbr() -> MasterCurve {
 
 fn model(dist: &HeightDistribution) -> FrictionModel {
     let tr = TrackParams::new(2.35, 1.18e-3, 4.2e-3, 1.18e-3 / 2f64.sqrt(), 0.85, 0.35e-3).unwrap();
-    FrictionModel::new(tr, dist, sbr(), ShearStrength::constant(1e6).unwrap(), 1.0, HysteresisPrefactor::Pi)
+    FrictionModel::new(tr, dist, sbr(), ShearStrength::constant(1e6).unwrap(), ModelOptions::default())
         .unwrap()
 }
 
@@ -32,12 +32,11 @@ fn map_satisfies_eq13_and_the_area_identity() {
         let ex = Excitation::new(&tr, &m.curve, vv[i], 25.0).unwrap();
         let s = tr.ln_eq13_factor().exp() * ex.modulus_min * dist.gw(1.5, r.summit_gap[i]);
         assert!((s / pp[i] - 1.0).abs() < 1e-11, "Eq. 13 residual at {i}: {}", s / pp[i] - 1.0);
-        // (A_c/A_0)³ (λ_min/ξ∥)^(3D−6) = (0.09π/808) F_0³ ((D−2)/(D−1))³
+        // (A_c/A_0)³ (λ_min/ξ∥)^(3D−6) = (0.09/808) F_0³ ((D−2)/(D−1))³ (the constants
+        // written out: the readings of Eqs. 15 and 17 are tested, not taken from readings.rs)
         let f0 = dist.gw(0.0, r.gap[i]);
         let lhs = r.contact_area[i].powi(3) * (r.lambda_min[i] / tr.xi_par).powf(3.0 * tr.d - 6.0);
-        let rhs = crate::readings::EQ15_PREFACTOR / crate::readings::EQ17_DENOMINATOR
-            * f0.powi(3)
-            * ((tr.d - 2.0) / (tr.d - 1.0)).powi(3);
+        let rhs = 0.09 / 808.0 * f0.powi(3) * ((tr.d - 2.0) / (tr.d - 1.0)).powi(3);
         assert!((lhs / rhs - 1.0).abs() < 1e-11, "identity at {i}");
         assert!(r.mu[i] > 0.0 && (r.mu[i] - r.mu_hys[i] - r.mu_adh[i]).abs() < 1e-15);
     }
