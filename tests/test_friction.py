@@ -38,6 +38,11 @@ def _compare(model: rt.FrictionModel, p: float, v: float, T: float, tau_s: float
         c_h=math.pi if model.hysteresis_prefactor == "pi" else 1 / (4 * math.pi),
         spectrum_length=model.spectrum_length,
     )
+    if want["contact_area"] >= 1.0 or want["lambda_min"] < 1e-12 * model.track.xi_par:
+        # full contact by Eq. 17 (outside the partial-contact model), or λ_min below the
+        # documented floor 10⁻¹² ξ∥ (D near 2 at MPa pressures): reported unsolved
+        assert not bool(got.solved) and math.isnan(float(got.mu))
+        return
     assert bool(got.confined) == want["confined"]
     assert bool(got.solved)
     for f in FIELDS:

@@ -21,6 +21,27 @@ TIRE_MIN_SLIDING_VELOCITY = 1e-4
 #: the tire continues the law as the power law of its lowest nodes.
 TIRE_PRESSURE_DECADES = 3.0
 
+#: [reading] The static law of the general brush tire (docs/model.md §6; tire/_general.py
+#: static_law): "load_exponent", the paper's μ_st = μ_s (p/p_m)^(−n_s) with n_s the kinetic
+#: law's load exponent (its secant) over the top TIRE_STATIC_FIT_DECADES below p_m, bounded to
+#: [0, TIRE_STATIC_MAX_EXPONENT]; or "scaled", μ_s μ_k(p, v)/μ_k(p_m, v).
+TIRE_STATIC_LAW = "load_exponent"
+TIRE_STATIC_FIT_DECADES = 1.0
+#: n_s below 1 keeps the stick limit's share of the patch edges finite (as BrushTire's n < 1).
+TIRE_STATIC_MAX_EXPONENT = 0.9
+
+#: [reading] FrictionModel.tire, the low-pressure rule (docs/model.md §6): below the lowest
+#: pressure node from which the contact holds up to p_m at a slip's sliding velocity (the chain
+#: is solved and not confined to the largest scale), μ_k is continued at its value there
+#: ("constant": Amontons at the patch edges, where p → 0 and the contact mechanics has no
+#: useful answer). The tire is refused if that pressure lies above p_m·TIRE_MIN_HOLDING_RATIO.
+TIRE_LOW_PRESSURE_RULE = "constant"
+TIRE_MIN_HOLDING_RATIO = 0.1
+#: The tire's lowest (flat) node, × p_m: below p_m·10^(−TIRE_PRESSURE_DECADES) μ_k is the
+#: value of the lowest sampled node (the constant rule), down to here and, by the tire's own
+#: end-slope continuation of a flat end, below.
+TIRE_FLOOR_PRESSURE_RATIO = 1e-12
+
 #: A_c/A_0 at or above this is full contact, where Eq. 17 (a partial-contact law) no longer
 #: holds: such points are reported unsolved (NaN) by FrictionModel.evaluate.
 CONTACT_AREA_MAX = 1.0
@@ -31,4 +52,9 @@ PYTHON_READINGS: dict[str, float | str] = {
     "tire_min_sliding_velocity": TIRE_MIN_SLIDING_VELOCITY,
     "tire_pressure_decades": TIRE_PRESSURE_DECADES,
     "contact_area_max": CONTACT_AREA_MAX,
+    "tire_static_law": TIRE_STATIC_LAW,
+    "tire_static_fit_decades": TIRE_STATIC_FIT_DECADES,
+    "tire_static_max_exponent": TIRE_STATIC_MAX_EXPONENT,
+    "tire_low_pressure_rule": TIRE_LOW_PRESSURE_RULE,
+    "tire_min_holding_ratio": TIRE_MIN_HOLDING_RATIO,
 }

@@ -15,6 +15,8 @@ from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._readings import (
     CONTACT_AREA_MAX,
+    TIRE_FLOOR_PRESSURE_RATIO,
+    TIRE_MIN_HOLDING_RATIO,
     TIRE_MIN_SLIDING_VELOCITY,
     TIRE_PRESSURE_DECADES,
 )
@@ -499,31 +501,44 @@ class FrictionModel:
     ) -> GeneralBrushTire:
         """A brush tire (Sect. 4) whose local friction is this model's μ_k(σ0, v_s, T).
 
-        The hand-over of MODEL.md §6 "beyond the paper": the tire's pressure p(x) and the
-        sliding velocity v_s = S v_x of each slip go into :meth:`evaluate` at ``temperature``,
-        so μ–slip curves come from the compound and the track and depend on the vehicle
-        speed (the paper's Fig. 2). The law is sampled once per call of the tire, vectorised
-        (:class:`GeneralBrushTire`).
+        The hand-over of docs/model.md §6 "beyond the paper": the tire's pressure p(x) and
+        the sliding velocity v_s = S v_x of each slip go into :meth:`evaluate` at
+        ``temperature`` (with this model's thermal model, if any: then ``temperature`` is
+        the bulk tread temperature), so μ–slip curves come from the compound and the track
+        and depend on the vehicle speed (the paper's Fig. 2). The law is sampled once per
+        call of the tire, vectorised (:class:`GeneralBrushTire`).
 
-        **[reading]** Two limits of the friction model are bridged, both named here:
-        v_s below ``min_velocity`` (m/s; at S → 0 the slip velocity vanishes, where Eq. 11
-        has no excitation) is taken at ``min_velocity``; pressures are sampled from
-        p_m·10^(−pressure_decades) (or from the lowest pressure at which the contact has a
-        solution, if higher, but at most p_m/10) to p_m and continued below as the power law
-        of the lowest nodes (the tire's own rule), since near the patch edges p → 0 where the
-        contact mechanics has no solution. Both matter only where the patch carries almost no load.
+        **[readings]** (``rubbertrac_rs/_readings.py``, shown in ``rt.READINGS``):
+
+        * *static law* (``TIRE_STATIC_LAW``): the stick limit is the paper's
+          μ_s (p/p_m)^(−n_s), n_s ≥ 0 the load exponent of μ_k at the slip's sliding
+          velocity over the top decade of pressure (:func:`~rubbertrac_rs.tire.static_law`):
+          a stick zone starts at the leading edge, so μ(S) starts with the slope C_s/F_z
+          (the tread stiffness alone) and moves continuously with S;
+        * *low-pressure rule* (``TIRE_LOW_PRESSURE_RULE = "constant"``): near the patch
+          edges p → 0, where the contact mechanics has no useful answer (no height of φ
+          above the gap, or a contact confined to the largest scale). Below the lowest
+          pressure node from which the chain holds up to p_m (at each slip's sliding
+          velocity) μ_k is continued at its value there, so the sliding stress μ_k p stays
+          positive; the nodes start at p_m·10^(−pressure_decades), below which μ_k is
+          continued at the value of the lowest node (a flat node at
+          p_m·``TIRE_FLOOR_PRESSURE_RATIO``);
+        * *velocity floor*: v_s below ``min_velocity`` (m/s; at S → 0 the slip velocity
+          vanishes, where Eq. 11 has no excitation) is taken at ``min_velocity``.
+
+        The continuation concerns only the patch ends; the tire is refused when the chain
+        does not hold down to p_m·``TIRE_MIN_HOLDING_RATIO`` (p_m/10).
 
         Parameters
         ----------
         load, contact_length, width, kx : float
             F_z (N), l (m), w (m), k_x (N/m³), as :class:`BrushTire`.
         mu_s : float
-            Static coefficient at p_m, > 0 (the static law is μ_s μ_k(p, v)/μ_k(p_m, v), the
-            reading of :func:`static_law`).
+            Static coefficient at p_m, > 0.
         vehicle_speed : float
             v_x in m/s, > 0.
         temperature : float
-            °C, admissible for the compound.
+            °C, admissible for the compound (the bulk temperature with a thermal model).
         min_velocity : float
             Floor of the sliding velocity passed to the model, m/s, > 0.
         pressure_decades : float
@@ -538,7 +553,8 @@ class FrictionModel:
         InvalidParameterError
             A parameter outside its domain.
         InvalidDataError
-            The friction model has no solution at some sampled (p, v) (the message names it).
+            The friction model does not hold down to p_m/10 at the vehicle speed or the
+            velocity floor (the message says what to change).
         """
         from rubbertrac_rs.tire._general import GeneralBrushTire
 
@@ -547,6 +563,7 @@ class FrictionModel:
         if dec > 6.0:
             raise InvalidParameterError(f"pressure_decades must be in (0, 6], got {dec}")
         t = finite("temperature", temperature)
+        vx = positive("vehicle_speed", vehicle_speed)
         pm = (
             1.5
             * positive("load", load)
@@ -555,33 +572,22 @@ class FrictionModel:
         k = max(int(math.ceil(dec * 40)), 2)
         grid = pm * 10.0 ** (np.linspace(-dec, 0.0, k + 1))
         grid[-1] = pm
-        # At the lowest pressures the contact can have no solution (an empirical φ ends at
-        # its highest sample: F_0 = 0 beyond it): start the grid where the model solves at
-        # both ends of the velocity range, at least a decade below p_m.
-        vx = positive("vehicle_speed", vehicle_speed)
-        ok = np.ones(grid.size, bool)
-        for vv in (vmin, max(vx, vmin)):
-            ok &= np.asarray(self.evaluate(grid, vv, t).solved)
-        bad = np.flatnonzero(~ok)
-        first = 0 if bad.size == 0 else int(bad[-1]) + 1
-        if first >= grid.size or grid[first] > 0.1 * pm:
-            p_lo = grid[min(first, grid.size - 1)]
-            raise InvalidDataError(
-                f"the friction model has no solution below {p_lo:.4g} Pa at T = {t} °C: the "
-                f"tire needs μ_k down to p_m/10 = {0.1 * pm:.4g} Pa"
-            )
-        grid = grid[first:]
+        holding = TIRE_MIN_HOLDING_RATIO * pm
 
         def law(p: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
-            r = self.evaluate(p, np.maximum(v, vmin), t)
-            if not np.all(r.solved):
-                i = int(np.flatnonzero(~np.asarray(r.solved).ravel())[0])
-                raise InvalidDataError(
-                    f"the friction model has no solution at p = {np.ravel(p)[i]:.4g} Pa, "
-                    f"v = {max(float(np.ravel(v)[i]), vmin):.4g} m/s, T = {t} °C"
-                )
-            return np.asarray(r.mu)
+            # column 0 is the floor node: the rule's constant continuation below the grid
+            pp = np.array(p, ndmin=2)[:, 1:]
+            vv = np.maximum(np.array(v, ndmin=2)[:, 1:], vmin)
+            r = self.evaluate(pp, vv, t)
+            mu = np.array(r.mu, dtype=np.float64, ndmin=2)
+            ok = np.array(np.asarray(r.solved) & ~np.asarray(r.confined) & (mu > 0), ndmin=2)
+            out = _continue_low_pressures(mu, ok, pp, vv, holding, t)
+            return np.concatenate([out[:, :1], out], axis=1)
 
+        grid = np.concatenate([[pm * TIRE_FLOOR_PRESSURE_RATIO], grid])
+        # fail early, at construction, at both ends of the velocity range
+        vs = np.array([vmin, max(vx, vmin)])
+        law(np.broadcast_to(grid, (2, grid.size)), np.broadcast_to(vs[:, None], (2, grid.size)))
         return GeneralBrushTire(
             load,
             contact_length,
@@ -626,6 +632,41 @@ class FrictionModel:
             f"hysteresis_prefactor={self.hysteresis_prefactor!r}, "
             f"spectrum_length={self.spectrum_length!r})"
         )
+
+
+def _continue_low_pressures(
+    mu: NDArray[np.float64],
+    ok: NDArray[np.bool_],
+    p: NDArray[np.float64],
+    v: NDArray[np.float64],
+    holding: float,
+    temperature: float,
+) -> NDArray[np.float64]:
+    """The low-pressure rule of :meth:`FrictionModel.tire` (``TIRE_LOW_PRESSURE_RULE``):
+    per row (one sliding velocity, pressures increasing), μ below the lowest node from which
+    every node up to p_m holds (``ok``) is the value at that node."""
+    rows, cols = p.shape
+    bad = ~ok
+    # the last failing node of each row (−1: none); the rule holds from the next one up
+    last_bad = np.where(bad.any(axis=1), cols - 1 - np.argmax(bad[:, ::-1], axis=1), -1)
+    first = last_bad + 1
+    p_first = np.where(first < cols, p[np.arange(rows), np.minimum(first, cols - 1)], np.inf)
+    refused = p_first > holding * (1 + 1e-12)
+    if refused.any():
+        i = int(np.argmax(refused))
+        j = int(last_bad[i])
+        raise InvalidDataError(
+            f"the tire cannot be built: the friction model does not hold at p = {p[i, j]:.4g} Pa, "
+            f"v = {v[i, j]:.4g} m/s, T = {temperature} °C (no solution, or a contact confined "
+            f"to the largest scale), and the tire needs μ_k from p_m/10 = {holding:.4g} Pa up "
+            "to p_m. Lower the pressure range the tire needs (a larger load or a smaller "
+            "contact patch raise p_m), use a Gaussian height distribution (Track(..., "
+            "heights=None): an empirical φ ends at its highest sample), or check the "
+            "track's descriptors and the compound's moduli (units)"
+        )
+    below = np.arange(cols)[None, :] < first[:, None]
+    held = mu[np.arange(rows), np.minimum(first, cols - 1)]
+    return np.where(below, held[:, None], mu)
 
 
 def _ratio(a: float, b: float) -> float:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -18,6 +18,11 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._numerics import golden_min
+from rubbertrac_rs._readings import (
+    TIRE_STATIC_FIT_DECADES,
+    TIRE_STATIC_LAW,
+    TIRE_STATIC_MAX_EXPONENT,
+)
 from rubbertrac_rs._validation import as_float_array, positive, positive_int
 from rubbertrac_rs.tire._brush import BrushCurve, BrushPeak, as_slips, curve_from_arrays
 
@@ -36,17 +41,58 @@ PRESSURE_POINTS_PER_DECADE = 40
 SLIPS_PER_CALL = 2048
 
 
-def static_law(mu_kinetic: NDArray[np.float64], mu_s: float) -> NDArray[np.float64]:
-    """**[reading]** The static coefficient on the pressure nodes from the kinetic one.
+def static_law(
+    mu_kinetic: NDArray[np.float64],
+    mu_s: float,
+    ln_p: NDArray[np.float64],
+    rule: str = TIRE_STATIC_LAW,
+) -> NDArray[np.float64]:
+    """**[reading]** The static coefficient μ_st on the pressure nodes from the kinetic one.
 
     The brush model needs the static limit μ_st(p) p of the stick zone (Eq. 21a) beside the
     kinetic law. The paper's power-law model has μ_st = μ_s (p/p_m)^(−n), the kinetic law's
-    pressure dependence scaled to μ_s at p_m (MODEL.md §6, Eq. 28). For a general law the same
-    reading is kept: μ_st(p, v) = μ_s · μ(p, v)/μ(p_m, v) — the kinetic law's shape at the
-    slip's own sliding velocity, equal to μ_s at the peak pressure. The nodes' last column is
-    p = p_m. This is the one place where that choice is made.
+    load exponent with the static coefficient μ_s at p_m (docs/model.md §6, Eq. 28). For a
+    general law ``rule`` says how (one row of ``mu_kinetic`` per slip, its last column at
+    p = p_m):
+
+    * ``"load_exponent"`` (default, ``TIRE_STATIC_LAW``): the paper's form
+      μ_st = μ_s (p/p_m)^(−n_s) with n_s the load exponent of the row — the secant
+      −Δln μ/Δln p between p_m/10^``TIRE_STATIC_FIT_DECADES`` and p_m — bounded to
+      [0, ``TIRE_STATIC_MAX_EXPONENT``]. With n_s ≥ 0 the stick limit over the
+      stick stress, 4 μ_st(p(x))(1 − x), falls along the patch, so the breakaway point is
+      unique and moves continuously with the slip, and a stick zone starts at the leading
+      edge (initial slope C_s/F_z). A law whose μ rises with pressure (n < 0, common for a
+      friction model at low pressure) would make that ratio vanish at x → 0: the patch
+      would break away at its leading edge at any slip. For a power law μ_0 (p/p_m)^(−n),
+      0 ≤ n < 1, this is exactly the paper's static law.
+    * ``"scaled"``: μ_st(p, v) = μ_s μ(p, v)/μ(p_m, v), the kinetic law's own shape (the
+      reading before issue 9; fine for smooth laws that fall with pressure).
+
+    This is the one place where that choice is made.
     """
-    return mu_s * mu_kinetic / mu_kinetic[..., -1:]
+    if rule == "scaled":
+        return mu_s * mu_kinetic / mu_kinetic[..., -1:]
+    if rule != "load_exponent":
+        raise InvalidParameterError(f"static_law must be 'load_exponent' or 'scaled', got {rule!r}")
+    x = ln_p - ln_p[-1]
+    x_fit = -TIRE_STATIC_FIT_DECADES * math.log(10.0)
+    if x[0] > x_fit:
+        raise InvalidDataError(
+            f"mu: the static law's load exponent is taken over [p_m/10^{TIRE_STATIC_FIT_DECADES:g},"
+            " p_m]; the pressure nodes do not reach that low"
+        )
+    ln_mu = np.log(mu_kinetic)
+    # the secant of ln μ over the top decade (the node at p_m/10 is on every grid the tire
+    # builds; a table is interpolated linearly in log–log there)
+    j = int(np.searchsorted(x, x_fit))
+    if abs(x[j] - x_fit) < 1e-9:
+        at_fit = ln_mu[..., j]
+    else:
+        w = (x_fit - x[j - 1]) / (x[j] - x[j - 1])
+        at_fit = (1 - w) * ln_mu[..., j - 1] + w * ln_mu[..., j]
+    slope = (ln_mu[..., -1] - at_fit) / (-x_fit)
+    n = np.clip(-slope, 0.0, TIRE_STATIC_MAX_EXPONENT)
+    return mu_s * np.exp(-n[..., None] * x)
 
 
 def _check_end_slope(ln_p: NDArray[np.float64], ln_mu: NDArray[np.float64]) -> None:
@@ -85,7 +131,8 @@ class GeneralBrushTire:
 
     The geometry, stiffness, pressure distribution and slip are those of :class:`BrushTire`
     (Eqs. 18–20, 24–26); the sliding stress is μ(p) p and the static limit μ_st(p) p with
-    the reading of :func:`static_law` (μ_st = μ_s μ(p, v)/μ(p_m, v)). With μ = μ_0 (p/p_m)^(−n)
+    the reading of :func:`static_law` (by default μ_st = μ_s (p/p_m)^(−n_s), n_s ≥ 0 the load
+    exponent of the kinetic law at the slip's speed). With μ = μ_0 (p/p_m)^(−n)
     this is exactly :class:`BrushTire` (tested: 1e-10 relative).
 
     Parameters
@@ -115,6 +162,11 @@ class GeneralBrushTire:
         nodes above p_m are dropped and p_m itself is added). Default:
         ``PRESSURE_POINTS_PER_DECADE`` log-spaced nodes per decade over ``PRESSURE_DECADES``
         decades below p_m.
+    static_law : {"load_exponent", "scaled"}
+        **[reading]** How the static limit follows from the kinetic law (see
+        :func:`static_law`): the paper's power law with the kinetic law's load exponent
+        (default; a stick zone at the leading edge and a continuous μ(S) for any law), or
+        the kinetic law's own shape scaled to μ_s at p_m.
 
     Attributes
     ----------
@@ -159,7 +211,13 @@ class GeneralBrushTire:
         mu_s: float,
         vehicle_speed: float | None = None,
         pressure_grid: ArrayLike | None = None,
+        static_law: Literal["load_exponent", "scaled"] = TIRE_STATIC_LAW,  # type: ignore[assignment]
     ) -> None:
+        if static_law not in ("load_exponent", "scaled"):
+            raise InvalidParameterError(
+                f"static_law must be 'load_exponent' or 'scaled', got {static_law!r}"
+            )
+        self.static_law = static_law
         self.load = positive("load", load)
         self.contact_length = positive("contact_length", contact_length)
         self.width = positive("width", width)
@@ -182,6 +240,10 @@ class GeneralBrushTire:
                 grid[-1] = pm
             else:
                 grid, _ = self._end_at_p_m(self._pressures("pressure_grid", pressure_grid))
+            # the static law's secant node, p_m/10^TIRE_STATIC_FIT_DECADES, sampled exactly
+            p_fit = pm * 10.0**-TIRE_STATIC_FIT_DECADES
+            if grid[0] < p_fit and not np.any(np.abs(grid / p_fit - 1) < 1e-9):
+                grid = np.sort(np.append(grid, p_fit))
             self._p = grid
             self._table: NDArray[np.float64] | None = None
             if self.vehicle_speed is None:
@@ -280,7 +342,7 @@ class GeneralBrushTire:
         if self._table is not None:
             lk = np.log(self._table)
             _check_end_slope(self._ln_p, lk)
-            ls = np.log(static_law(self._table, self.mu_s))
+            ls = np.log(static_law(self._table, self.mu_s, self._ln_p, self.static_law))
             return tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, 1, flat))
         assert self._func is not None and self.vehicle_speed is not None
         parts: list[tuple[Any, ...]] = []
@@ -297,7 +359,8 @@ class GeneralBrushTire:
             vals = _checked_values("mu", self._func(pp, vv), shape, "(slip, pressure)")
             _check_end_slope(self._ln_p, np.log(vals))
             lk = np.ascontiguousarray(np.log(vals)).reshape(-1)
-            ls = np.ascontiguousarray(np.log(static_law(vals, self.mu_s))).reshape(-1)
+            st = static_law(vals, self.mu_s, self._ln_p, self.static_law)
+            ls = np.ascontiguousarray(np.log(st)).reshape(-1)
             parts.append(tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, s.size, s)))
         return tuple(np.concatenate([p[i] for p in parts]) for i in range(5))
 
