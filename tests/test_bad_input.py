@@ -1050,6 +1050,13 @@ case(
     "valid range",
 )
 case(
+    "representative_compound",
+    "negative-strain",
+    lambda: rt.representative_compound(strain_amplitude=-0.1),
+    P,
+    "amplitude",
+)
+case(
     "MasterCurve.with_temperature_range",
     "t_ref-outside",
     lambda: rt.representative_compound().with_temperature_range(30.0, 40.0),
@@ -1602,6 +1609,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "TreadDeformation",
         "Calibration",
         "get_num_threads",
+        "representative_payne",  # no arguments
     }
     public = {
         name

@@ -491,38 +491,154 @@ def test_evaluate_computes_only_the_requested_quantities_with_the_same_values() 
 # The representative compound: the magnitudes its docstring promises
 # ------------------------------------------------------------------------------------------
 
+W10 = 2 * np.pi * 10.0  # the 10 Hz of a DMA temperature sweep, rad/s
+
+
+def _compound_numpy(
+    c: Any, w: Any, T: Any, storage_factor: float = 1.0, loss_factor: float = 1.0
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """G′, G″ of the representative compound from its Prony terms and the universal WLF law
+    (C1 = 17.44, C2 = 51.6 K at T_g = −45 °C, referred here to 20 °C by hand), optionally
+    scaled by Kraus factors."""
+    terms = c.terms
+    assert terms is not None
+    g_inf, g, tau = terms
+    c1, c2 = 17.44 * 51.6 / (51.6 + 20.0 + 45.0), 51.6 + 20.0 + 45.0
+    wr = np.asarray(w, float) * 10.0 ** wlf_numpy(c1, c2, 20.0, T)
+    gp, gpp = prony_numpy(g_inf, g, tau, wr)
+    return storage_factor * gp, loss_factor * gpp
+
 
 def test_representative_compound_has_the_published_magnitudes_it_claims() -> None:
     c = rt.representative_compound()
     assert c.kind == "prony" and c.t_ref == 20.0 and isinstance(c.shift, rt.WLF)
-    # WLF: the universal constants at T_g = −50 °C, referred to 20 °C.
+    assert c.payne is None and c.strain_amplitude is None  # the small-strain curve
+    # WLF: the universal constants at T_g = −45 °C, referred to 20 °C.
     np.testing.assert_allclose(
         c.shift.log_at([-50.0, 0.0]),
-        rt.WLF(17.44, 51.6, -50.0).log_at([-50.0, 0.0]) - rt.WLF(17.44, 51.6, -50.0).log_at(20.0),
+        rt.WLF(17.44, 51.6, -45.0).log_at([-50.0, 0.0]) - rt.WLF(17.44, 51.6, -45.0).log_at(20.0),
         rtol=1e-12,
     )
-    w10 = 2 * np.pi * 10.0
     assert c.temperature_range == (-70.0, 150.0)
-    T = np.arange(-70.0, 100.5, 0.5)
-    v = c.evaluate(w10, T)
-    t_loss, t_tand = T[np.argmax(v.loss)], T[np.argmax(v.tan_delta)]
+    g_inf, g, tau = c.terms  # type: ignore[misc]
+    assert g.size == 41 and tau[0] == pytest.approx(1e-16) and tau[-1] == pytest.approx(1e4)
+    assert g.min() > 0
+    # A 10 Hz temperature sweep, computed here from the terms and the WLF law in NumPy.
+    T = np.arange(-70.0, 150.25, 0.25)
+    gp, gpp = _compound_numpy(c, W10, T)
+    td = gpp / gp
+    v = c.evaluate(W10, T)
+    np.testing.assert_allclose(v.storage, gp, rtol=1e-12)
+    np.testing.assert_allclose(v.loss, gpp, rtol=1e-12)
+    i = int(np.argmax(td))
+    t_loss, t_tand, peak = T[np.argmax(gpp)], T[i], td[i]
     print(
-        f"\nrepresentative compound, 10 Hz sweep: G'' max at {t_loss} °C, tan δ max at {t_tand} °C"
+        f"\nrepresentative compound, 10 Hz sweep: G'' max at {t_loss} °C, "
+        f"tan δ max {peak:.3f} at {t_tand} °C"
     )
-    assert -55.0 <= t_loss <= -45.0  # "glass transition near −50 °C"
-    assert 3.0 <= t_tand - t_loss <= 15.0  # tan δ peaks above the G'' peak, as measured DMA do
-    rubbery = c.modulus(w10, 20.0)
-    glassy = c.modulus(1e12, -70.0)
-    print(f"|G*| 10 Hz 20 °C {rubbery / 1e6:.2f} MPa; glassy {glassy / 1e9:.2f} GPa")
-    assert 0.5e6 <= rubbery <= 5e6  # "of order 1 MPa rubbery"
-    assert 0.5e9 <= glassy <= 1e9  # "0.5–1 GPa glassy"
-    td0, td60 = c.tan_delta(w10, [0.0, 60.0])
-    assert td0 > 1.5 * td60 and 0.1 <= td0 <= 0.5 and 0.02 <= td60 <= 0.15
+    # "tan δ peaks at −31 °C at 0.68 (G″ at −40 °C)": carbon-black E-SBR, −35…−20 °C, 0.6–1.0
+    assert -34.0 <= t_tand <= -28.0 and 0.63 <= peak <= 0.75
+    assert -44.0 <= t_loss <= -36.0 and 4.0 <= t_tand - t_loss <= 12.0
+    # above the peak tan δ falls monotonically to 150 °C (no bump from the filler band)
+    assert np.all(np.diff(td[i:]) < 0)
+    td0, td20, td60 = np.interp([0.0, 20.0, 60.0], T, td)
+    print(f"tan δ 10 Hz: 0 °C {td0:.3f}, 20 °C {td20:.3f}, 60 °C {td60:.3f}")
+    assert 0.26 <= td0 <= 0.30  # "0.28 at 0 °C" (below the wet-grip indicator's 0.4–0.6)
+    assert 0.16 <= td20 <= 0.20  # "0.18 at 20 °C"
+    assert 0.15 <= td60 <= 0.18  # "0.16 at 60 °C" (rolling-resistance indicator 0.15–0.25)
+    assert td0 > 1.5 * td60
+    rubbery = float(np.hypot(*_compound_numpy(c, W10, 20.0)))
+    hot = float(np.hypot(*_compound_numpy(c, W10, 60.0)))
+    glassy = float(np.hypot(*_compound_numpy(c, 1e12, -70.0)))
+    print(f"|G*| 10 Hz: 20 °C {rubbery / 1e6:.2f} MPa, 60 °C {hot / 1e6:.2f} MPa; ", end="")
+    print(f"glassy {glassy / 1e9:.2f} GPa")
+    assert 2.0e6 <= rubbery <= 2.6e6  # "2.3 MPa at 20 °C" (filled treads: 1.5–5 MPa)
+    assert 1.2e6 <= hot <= 1.6e6  # "1.4 MPa at 60 °C"
+    assert 0.6e9 <= glassy <= 0.8e9  # "glassy modulus 0.7 GPa"
+    assert c.modulus(W10, 20.0) == pytest.approx(rubbery, rel=1e-12)
     # T outside the declared range is refused, and so is the WLF singularity of the law itself
     with pytest.raises(D, match="valid range -70"):
         c.modulus(1.0, -80.0)
     with pytest.raises(D, match="singularity"):
-        c.shift.log_at(-101.6)
+        c.shift.log_at(-96.6)
+
+
+def test_representative_compound_spectrum_is_a_polymer_band_and_a_filler_band() -> None:
+    # the documented construction: g_i ∝ τ^(−0.40) above the glassy edge 10^−10.25 s, ∝ τ²
+    # below it, plus a log-normal band of 2.0 MPa at 0.1 s, 2.5 decades wide; G∞ 0.75 MPa, 0.7 GPa
+    g_inf, g, tau = rt.representative_compound().terms  # type: ignore[misc]
+    lt = np.log10(tau)
+    filler = np.exp(-0.5 * ((lt + 1.0) / 2.5) ** 2)
+    filler *= 2.0e6 / filler.sum()
+    polymer = np.where(lt >= -10.25, 10.0 ** (-0.40 * (lt + 10.25)), 10.0 ** (2.0 * (lt + 10.25)))
+    polymer *= (0.7e9 - 0.75e6 - 2.0e6) / polymer.sum()
+    assert g_inf == 0.75e6
+    np.testing.assert_allclose(g, polymer + filler, rtol=1e-12)
+    # the filler band carries the slow terms: from 0.01 s on it is most of each term
+    assert np.all(filler[tau >= 0.0099] > polymer[tau >= 0.0099])
+    band = (lt >= -10.25) & (tau < 0.004)  # between the glassy edge and 3 ms, the polymer's
+    assert np.all(filler[band] < polymer[band])
+
+
+def test_representative_payne_has_typical_carbon_black_parameters() -> None:
+    k = rt.representative_payne()
+    assert isinstance(k, rt.Kraus)
+    assert (k.gamma_c, k.storage_ratio, k.loss_peak_ratio, k.m, k.reference_amplitude) == (
+        0.04,
+        0.5,
+        1.5,
+        0.55,
+        0.001,
+    )
+    # the ranges of the docstring (Kraus 1984, Payne 1962, Ulmer 1996)
+    assert 0.5 <= k.m <= 0.6 and 0.01 <= k.gamma_c <= 0.05
+    assert 0.3 <= k.storage_ratio <= 0.5 and 1.5 <= k.loss_peak_ratio <= 2.5
+    # factors at 10 % on the 0.1 % curve, from the absolute form as Ulmer prints it
+    sp, lo = kraus_numpy(np.array([0.001, 0.1]), 0.04, 0.55, 1.0, 0.5, 1.0, 1.5)
+    assert float(k.storage_factor(0.1)) == pytest.approx(sp[1] / sp[0], rel=1e-13)
+    assert float(k.loss_factor(0.1)) == pytest.approx(lo[1] / lo[0], rel=1e-13)
+    assert float(k.storage_factor(0.1)) == pytest.approx(0.639, abs=5e-4)  # the docstring's
+    assert float(k.loss_factor(0.1)) == pytest.approx(1.277, abs=5e-4)
+    # G″ peaks at γ_c, G′ falls monotonically
+    gam = np.logspace(-4, 0, 81)
+    assert gam[np.argmax(k.loss_relative(gam))] == pytest.approx(0.04, rel=0.13)
+    assert np.all(np.diff(k.storage_relative(gam)) < 0)
+
+
+def test_payne_corrected_loss_compliance_is_the_papers_tire_value() -> None:
+    # Heinrich & Klüppel 2008, Sect. 2: J″ ≈ 3e-7 1/Pa under tire conditions (60–70 °C, the
+    # tread's strain amplitude of order 10 %); the docstring: 3.2e-7 at 60 °C, 3.4e-7 at 70 °C.
+    c, k = rt.representative_compound(), rt.representative_payne()
+    T = np.linspace(60.0, 70.0, 11)
+    sp, lo = kraus_numpy(np.array([0.001, 0.1]), 0.04, 0.55, 1.0, 0.5, 1.0, 1.5)
+    gp, gpp = _compound_numpy(c, W10, T, sp[1] / sp[0], lo[1] / lo[0])
+    j_payne = gpp / (gp**2 + gpp**2)
+    gp0, gpp0 = _compound_numpy(c, W10, T)
+    j_small = gpp0 / (gp0**2 + gpp0**2)
+    print(f"\nJ'' 10 Hz 60/70 °C: small strain {j_small[0]:.3g}/{j_small[-1]:.3g} 1/Pa, ", end="")
+    print(f"10 % (Payne) {j_payne[0]:.3g}/{j_payne[-1]:.3g} 1/Pa")
+    assert np.all((2.0e-7 <= j_payne) & (j_payne <= 4.5e-7))
+    assert j_payne[0] == pytest.approx(3.2e-7, rel=0.05)
+    assert j_payne[-1] == pytest.approx(3.4e-7, rel=0.05)
+    assert np.all((1.0e-7 <= j_small) & (j_small <= 1.3e-7))  # "1.10e-7 and 1.17e-7"
+    # the library: with_payne, and the convenience argument, give the same curve
+    for strained in (c.with_payne(k, 0.1), rt.representative_compound(strain_amplitude=0.1)):
+        assert strained.strain_amplitude == 0.1 and isinstance(strained.payne, rt.Kraus)
+        assert strained.temperature_range == (-70.0, 150.0)
+        np.testing.assert_allclose(strained.loss_compliance(W10, T), j_payne, rtol=1e-12)
+    np.testing.assert_array_equal(rt.representative_compound(None).loss(W10, T), c.loss(W10, T))
+    for bad in (-0.1, float("nan"), "x"):
+        with pytest.raises(P, match="amplitude"):
+            rt.representative_compound(strain_amplitude=bad)  # type: ignore[arg-type]
+
+
+def test_docstring_examples_of_the_representative_compound_run() -> None:
+    import doctest
+
+    import rubbertrac_rs.material._compound as compound_module
+
+    result = doctest.testmod(compound_module)
+    assert result.attempted > 0 and result.failed == 0
 
 
 # ------------------------------------------------------------------------------------------

@@ -56,6 +56,7 @@ from rubbertrac_rs.material import (
     load_dma,
     load_shift_factors,
     representative_compound,
+    representative_payne,
 )
 from rubbertrac_rs.surface import (
     Despiked,
@@ -147,6 +148,7 @@ __all__ = [
     "load_shift_factors",
     "power_spectrum",
     "representative_compound",
+    "representative_payne",
     "save_scan",
     "set_num_threads",
     "slip_from_speeds",

@@ -1,7 +1,7 @@
 """Viscoelastic master curves and shift factors (MODEL.md §7): G′, G″, |G*|, tan δ, J″;
 the Payne effect (Kraus) and a built-in representative compound."""
 
-from rubbertrac_rs.material._compound import representative_compound
+from rubbertrac_rs.material._compound import representative_compound, representative_payne
 from rubbertrac_rs.material._fit import (
     IsothermFit,
     PronyFit,
@@ -35,4 +35,5 @@ __all__ = [
     "load_dma",
     "load_shift_factors",
     "representative_compound",
+    "representative_payne",
 ]
