@@ -26,6 +26,7 @@ from rubbertrac_rs.contact import (
 )
 from rubbertrac_rs.friction import (
     Calibration,
+    FlashTemperature,
     FootprintRegions,
     FrictionModel,
     FrictionResult,
@@ -99,6 +100,7 @@ __all__ = [
     "DmaData",
     "DmaFormatError",
     "EXAMPLES",
+    "FlashTemperature",
     "FootprintRegions",
     "FrictionModel",
     "FrictionResult",

@@ -185,6 +185,37 @@ def readings() -> list[tuple[str, float]]: ...
 # (name, default) of every named reading (rubbertrac_core::readings::named)
 def named_readings() -> list[tuple[str, str]]: ...
 
+# (name, default) of the flash-temperature model (rubbertrac_core::friction::thermal)
+def flash_defaults() -> list[tuple[str, float]]: ...
+
+class FlashKernel:
+    # the road by road_conductivity or road_effusivity (one of them); contact_length a name or
+    # None with contact_length_value (m)
+    def __init__(
+        self,
+        rubber_conductivity: float,
+        rubber_heat_capacity: float,
+        road_conductivity: float | None,
+        road_effusivity: float | None,
+        road_heat_capacity: float,
+        contact_length: Literal["xi_par", "lambda_min"] | None,
+        contact_length_value: float,
+        heat_area: Literal["nominal", "real"],
+        tolerance: float,
+    ) -> None: ...
+    # ΔT (K) for flux (W/m²), velocity (m/s), length (m), arrays of one length
+    def rise(
+        self,
+        flux: NDArray[np.float64],
+        velocity: NDArray[np.float64],
+        length: NDArray[np.float64],
+    ) -> NDArray[np.float64]: ...
+    def rubber_share(
+        self, velocity: NDArray[np.float64], length: NDArray[np.float64]
+    ) -> NDArray[np.float64]: ...
+    # ((k, rho c) of the rubber, (k, rho c) of the road)
+    def bodies(self) -> tuple[tuple[float, float], tuple[float, float]]: ...
+
 class FrictionKernel:
     # track = (D, xi_perp, xi_par, sigma, summit_scale, summit_shift); tau_kind "constant"
     # ([tau]) | "table" ([v..., tau...]) | "per_point" ([]); prefactor a name or None
@@ -199,6 +230,7 @@ class FrictionKernel:
         prefactor: str | None,
         prefactor_value: float,
         spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = "xi_perp",
+        thermal: FlashKernel | None = None,
     ) -> None: ...
     # every field of the chain, arrays of the common length
     def evaluate(

@@ -10,6 +10,7 @@ from rubbertrac_rs.friction._model import (
     FrictionResult,
     LoadExponent,
 )
+from rubbertrac_rs.friction._thermal import FlashTemperature
 from rubbertrac_rs.friction._tread import (
     TreadDeformation,
     tread_deformation_friction,
@@ -17,6 +18,7 @@ from rubbertrac_rs.friction._tread import (
 
 __all__ = [
     "Calibration",
+    "FlashTemperature",
     "FootprintRegions",
     "FrictionModel",
     "FrictionResult",

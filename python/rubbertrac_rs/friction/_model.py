@@ -20,6 +20,7 @@ from rubbertrac_rs._readings import (
 )
 from rubbertrac_rs._validation import as_float_array, finite, positive
 from rubbertrac_rs.contact._gw import HeightDistribution
+from rubbertrac_rs.friction._thermal import FlashTemperature
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.surface._track import Track
 
@@ -46,6 +47,8 @@ _FLOAT_FIELDS = (
     "contact_area",
     "hysteresis_integral",
     "tau_s",
+    "contact_temperature",
+    "temperature_rise",
 )
 _BOOL_FIELDS = ("confined", "solved", "extrapolated")
 _SPECTRUM_LENGTHS = ("xi_perp", "xi_par", "sigma")
@@ -55,7 +58,9 @@ _SPECTRUM_LENGTHS = ("xi_perp", "xi_par", "sigma")
 class FrictionResult:
     """Every quantity of the friction chain at broadcast (σ0, v, T) points (Eqs. 10–17).
 
-    All fields have the broadcast shape of the inputs (NumPy scalars for scalar inputs).
+    All fields have the broadcast shape of the inputs (NumPy scalars for scalar inputs). With
+    frictional heating (``FrictionModel(..., thermal=FlashTemperature())``, docs/model.md §8)
+    every field is evaluated at the contact temperature ``contact_temperature``.
 
     Attributes
     ----------
@@ -82,6 +87,12 @@ class FrictionResult:
         K = ∫ f S(f) G″(2π v f) df over [1/ξ∥, 1/λ_min] in Pa·m (Eq. 11).
     tau_s : ndarray
         The shear strength τ_s used, Pa.
+    contact_temperature : ndarray
+        T_c in °C, the temperature at which the chain is evaluated: the input temperature
+        without heating, T_bulk + ΔT with it (docs/model.md §8). NaN where not ``solved``.
+    temperature_rise : ndarray
+        ΔT = T_c − T_bulk in K, the maximum (trailing-edge) flash temperature rise of the
+        contact; 0 without heating. NaN where not ``solved``.
     confined : ndarray of bool
         Eq. 15 has no root below ξ∥: the contact is confined to the largest scale; λ_min = ξ∥,
         the excitation window is empty (μ_hys = 0) and A_c/A_0 is Eq. 17 at λ_min = ξ∥.
@@ -109,6 +120,8 @@ class FrictionResult:
     contact_area: Any
     hysteresis_integral: Any
     tau_s: Any
+    contact_temperature: Any
+    temperature_rise: Any
     confined: Any
     solved: Any
     extrapolated: Any
@@ -228,6 +241,11 @@ class FrictionModel:
         c_H, by name or by value (> 0).
     spectrum_length : {"xi_perp", "xi_par", "sigma"}
         ℓ of Eq. 11 **[reading]**: ξ⊥ (default), ξ∥ or the track's rms height σ.
+    thermal : FlashTemperature, optional
+        Frictional heating (docs/model.md §8), off by default. With it, the ``temperature``
+        of :meth:`evaluate` (and of :meth:`tire`) is the bulk temperature T_bulk and every
+        field is evaluated at the contact temperature T_c = T_bulk + ΔT(μ_k(σ0, v, T_c)),
+        solved per point.
 
     Examples
     --------
@@ -247,6 +265,7 @@ class FrictionModel:
     b: float
     hysteresis_prefactor: str | float
     spectrum_length: str
+    thermal: FlashTemperature | None
     distribution: HeightDistribution
     _kernel: _core.FrictionKernel
     _tau_callable: Callable[[NDArray[np.float64]], Any] | None
@@ -260,8 +279,13 @@ class FrictionModel:
         b: float = 1.0,
         hysteresis_prefactor: str | float = "pi",
         spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = "xi_perp",
+        thermal: FlashTemperature | None = None,
     ) -> None:
         tr = _as_track(track)
+        if thermal is not None and not isinstance(thermal, FlashTemperature):
+            raise InvalidParameterError(
+                f"thermal must be a FlashTemperature or None, got {type(thermal).__name__}"
+            )
         if not (isinstance(spectrum_length, str) and spectrum_length in _SPECTRUM_LENGTHS):
             raise InvalidParameterError(
                 f"spectrum_length must be one of {', '.join(map(repr, _SPECTRUM_LENGTHS))}, "
@@ -304,9 +328,19 @@ class FrictionModel:
             tr.summit_shift,
         )
         self._kernel = _core.FrictionKernel(
-            params, dist._kernel, material._kernel, kind, values, bb, name, value, spectrum_length
+            params,
+            dist._kernel,
+            material._kernel,
+            kind,
+            values,
+            bb,
+            name,
+            value,
+            spectrum_length,
+            None if thermal is None else thermal._kernel,
         )
         self.spectrum_length = spectrum_length
+        self.thermal = thermal
         self.track, self.material, self.tau_s, self.b = tr, material, tau_s, bb
         self.hysteresis_prefactor = hysteresis_prefactor if name is None else name
         self.distribution = dist
@@ -321,7 +355,8 @@ class FrictionModel:
         velocity : array_like
             Sliding velocity v in m/s, finite and > 0.
         temperature : array_like
-            Temperature T in °C, inside the material's shift domain.
+            Temperature T in °C, inside the material's shift domain; with ``thermal`` the
+            bulk temperature T_bulk, from which the contact temperature is solved.
 
         Returns
         -------
@@ -335,6 +370,10 @@ class FrictionModel:
             material's domain, shapes that do not broadcast, a velocity outside a τ_s table, a
             callable τ_s returning negative or non-finite values, an excitation window reaching
             outside a tabulated master curve built without ``extrapolate=True``.
+        ConvergenceError
+            With ``thermal``: the contact temperature of a point (named in the message) would
+            leave the material's valid temperatures or rise more than 300 K, or its fixed point
+            did not converge.
         """
         named = (("pressure", pressure), ("velocity", velocity), ("temperature", temperature))
         arrays = [as_float_array(n, a, allow_empty=True).reshape(np.shape(a)) for n, a in named]
@@ -624,7 +663,7 @@ class FrictionModel:
         return (
             f"FrictionModel({self.track!r}, {self.material!r}, tau_s={self.tau_s!r}, b={self.b}, "
             f"hysteresis_prefactor={self.hysteresis_prefactor!r}, "
-            f"spectrum_length={self.spectrum_length!r})"
+            f"spectrum_length={self.spectrum_length!r}, thermal={self.thermal!r})"
         )
 
 

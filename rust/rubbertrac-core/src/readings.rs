@@ -1,4 +1,5 @@
-//! The readings of the paper chosen by MODEL.md, in ONE place (MODEL.md §1–4, **[reading]**).
+//! The readings of the paper chosen by docs/model.md, in ONE place (docs/model.md §1–4 and §8,
+//! **[reading]**).
 //!
 //! The extracted text of Heinrich & Klüppel (2008) lost its Greek letters and two of its
 //! normalisations; MODEL.md fixes one reading for each ambiguity. Every kernel of
@@ -142,6 +143,89 @@ impl SpectrumLength {
     }
 }
 
+/// The contact length ℓ_c of the flash temperature (docs/model.md §8) **[reading: the one
+/// scale]**: it sets the contact time t_c = ℓ_c/v and the spot the heat flows from.
+///
+/// Default ξ∥, the macro-asperity scale of the track: the heat of hysteresis is generated in the
+/// rubber volume deformed at that scale. λ_min (the smallest coupled scale, per point) and any
+/// length in metres are offered.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum ContactLength {
+    /// `"xi_par"` (default): ℓ_c = ξ∥.
+    #[default]
+    XiPar,
+    /// `"lambda_min"`: ℓ_c = λ_min of the point (ξ∥ where the contact is confined).
+    LambdaMin,
+    /// A fixed length in metres (finite, > 0).
+    Fixed(f64),
+}
+
+impl ContactLength {
+    /// The names accepted by [`ContactLength::parse`], the default first.
+    pub const NAMES: [&'static str; 2] = ["xi_par", "lambda_min"];
+
+    /// The length named `name`.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "xi_par" => Ok(Self::XiPar),
+            "lambda_min" => Ok(Self::LambdaMin),
+            _ => Err(Error::parameter(
+                "contact_length",
+                format!("{name:?}"),
+                "\"xi_par\", \"lambda_min\" or a length in metres (finite, > 0)",
+            )),
+        }
+    }
+
+    /// A fixed length in metres (finite and > 0).
+    pub fn fixed(length: f64) -> Result<Self> {
+        if length.is_finite() && length > 0.0 {
+            Ok(Self::Fixed(length))
+        } else {
+            Err(Error::parameter(
+                "contact_length",
+                length,
+                "\"xi_par\", \"lambda_min\" or a length in metres (finite, > 0)",
+            ))
+        }
+    }
+
+    /// ℓ_c (m) at a point with ξ∥ and λ_min (m).
+    #[inline]
+    pub fn length(self, xi_par: f64, lambda_min: f64) -> f64 {
+        match self {
+            Self::XiPar => xi_par,
+            Self::LambdaMin => lambda_min,
+            Self::Fixed(l) => l,
+        }
+    }
+}
+
+/// The area that carries the friction heat q = μ_k σ0 v of the flash temperature
+/// (docs/model.md §8) **[reading: the one scale]**.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HeatArea {
+    /// `"nominal"` (default): q over the nominal area, on a spot of size ℓ_c.
+    #[default]
+    Nominal,
+    /// `"real"`: q/(A_c/A_0) on the real contact, spots of size ℓ_c.
+    Real,
+}
+
+impl HeatArea {
+    /// The names accepted by [`HeatArea::parse`], the default first.
+    pub const NAMES: [&'static str; 2] = ["nominal", "real"];
+
+    /// The area named `name`.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "nominal" => Ok(Self::Nominal),
+            "real" => Ok(Self::Real),
+            _ => Err(Error::parameter("heat_area", format!("{name:?}"), "\"nominal\" or \"real\"")),
+        }
+    }
+}
+
 /// σ_s of Eqs. 13, 15, 17 **[reading]**: dimensionless, the summit rms height divided by ξ⊥,
 /// σ_s = s σ/ξ⊥ (`summit_scale` s, rms height σ in metres).
 #[inline]
@@ -159,7 +243,12 @@ pub fn gap_from_summit_gap(summit_gap: f64, summit_scale: f64, summit_shift: f64
 
 /// The named (non-numeric) readings and their defaults as (name, value) for `READINGS`.
 pub fn named() -> Vec<(&'static str, &'static str)> {
-    vec![("spectrum_length", SpectrumLength::default().name()), ("hysteresis_prefactor", "pi")]
+    vec![
+        ("spectrum_length", SpectrumLength::default().name()),
+        ("hysteresis_prefactor", "pi"),
+        ("thermal_contact_length", ContactLength::NAMES[0]),
+        ("thermal_heat_area", HeatArea::NAMES[0]),
+    ]
 }
 
 /// Every numeric reading as (name, value) for the Python layer's `READINGS`.

@@ -301,6 +301,40 @@ pub const HYSTERESIS_RTOL: f64 = 1e-11;
 /// once; smaller groups integrate per point.
 pub const HYSTERESIS_TABLE_MIN_POINTS: usize = 4;
 
+/// Panel width, in w = ln ω (rad/s at T_ref), of the table of the loss integrand
+/// e^((2D−5)w) G″(e^w) that the flash-temperature fixed point (docs/model.md §8) sums K from
+/// ([`crate::friction::hysteresis::LossTable`]). Each table panel is integrated by adaptive
+/// Gauss–Kronrod to [`HYSTERESIS_RTOL`], the two partial end panels of a window by the 5-point
+/// Gauss rule ([`THERMAL_END_GAUSS_POINTS`]). On half-panels of ≤ 0.01 next to the Maxwell
+/// poles at ±iπ/2 that rule is exact to rounding; measured on the 17- and 41-term Prony SBRs,
+/// K agrees with the isothermal path's to ≤ 3e-15 relative (at 0.02 the table of a 60-unit
+/// range costs ~45 000 moduli, ~5 ms, once per call).
+pub const THERMAL_TABLE_STEP: f64 = 0.02;
+
+/// Points of the Gauss–Legendre rule on the partial end panels of a window in the table of
+/// [`THERMAL_TABLE_STEP`] (see there).
+pub const THERMAL_END_GAUSS_POINTS: usize = 5;
+
+/// Largest temperature rise ΔT = T_c − T_bulk (K) the flash-temperature fixed point brackets:
+/// beyond, rubber degrades (tread compounds decompose from ~250–300 °C) and the point is
+/// refused (ConvergenceError naming it). The table of the loss integrand covers the bulk
+/// temperatures up to this much hotter (or the material's declared range, if lower).
+pub const THERMAL_MAX_RISE: f64 = 300.0;
+
+/// Default tolerance (K) of the contact temperature: the Brent solve of
+/// g(T) = T − T_bulk − ΔT(μ_k(T)) stops when its bracket or |g| is this small (dg/dT ≥ 1
+/// where μ_k falls with T), so the residual is ≤ ~1e-12 K, two decades below the 1e-10 K the
+/// tests ask for.
+pub const THERMAL_DEFAULT_TOLERANCE: f64 = 1e-12;
+
+/// Iteration cap of the Brent solve of the contact temperature (measured: 4–7 evaluations of
+/// the chain after the bracket).
+pub const THERMAL_MAX_ITER: usize = 100;
+
+/// Doublings of the upper bracket T_bulk + 2^j ΔT(T_bulk) of the contact temperature before the
+/// point is refused (with [`THERMAL_MAX_RISE`] the tighter limit in practice).
+pub const THERMAL_BRACKET_EXPANSIONS: usize = 40;
+
 /// Range of t of the Gaussian GW Taylor tables ([`crate::contact::gw`]); outside it the
 /// quadrature is used. Above: F_{3/2}(40) ≈ 1e-350, pressures far below any tire's. Below: the
 /// scaled values F_n/φ grow as e^(t²/2) and stay finite down to t ≈ −37 (F_{3/2}(−35) ≈ 207,

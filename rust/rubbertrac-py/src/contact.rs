@@ -5,9 +5,11 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rubbertrac_core::contact::{HeightDistribution, Shape, TrackParams};
-use rubbertrac_core::friction::{FrictionModel, ModelOptions, ShearStrength};
+use rubbertrac_core::friction::thermal::{check_rise_inputs, defaults as flash_defaults_table};
+use rubbertrac_core::friction::{Body, FlashTemperature, FrictionModel, ModelOptions, ShearStrength};
 use rubbertrac_core::readings::{
-    named as named_readings_table, table as readings_table, HysteresisPrefactor, SpectrumLength,
+    named as named_readings_table, table as readings_table, ContactLength, HeatArea, HysteresisPrefactor,
+    SpectrumLength,
 };
 
 use crate::arrays::slice1;
@@ -100,6 +102,111 @@ fn named_readings() -> Vec<(&'static str, &'static str)> {
     named_readings_table()
 }
 
+/// The defaults of the flash-temperature model (docs/model.md §8) as (name, value) pairs.
+#[pyfunction]
+fn flash_defaults() -> Vec<(&'static str, f64)> {
+    flash_defaults_table()
+}
+
+/// The flash-temperature model of frictional heating (docs/model.md §8), validated.
+#[pyclass(frozen, module = "rubbertrac_rs._core")]
+pub struct FlashKernel {
+    inner: FlashTemperature,
+}
+
+#[pymethods]
+impl FlashKernel {
+    /// Rubber (k, ρc); the road by (k, ρc) or by (e, ρc) (one of `road_conductivity`,
+    /// `road_effusivity`); ℓ_c by name or, with `contact_length` None, `contact_length_value` (m);
+    /// the heated area by name; the tolerance of T_c (K).
+    #[new]
+    #[pyo3(signature = (rubber_conductivity, rubber_heat_capacity, road_conductivity, road_effusivity, road_heat_capacity, contact_length, contact_length_value, heat_area, tolerance))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        rubber_conductivity: f64,
+        rubber_heat_capacity: f64,
+        road_conductivity: Option<f64>,
+        road_effusivity: Option<f64>,
+        road_heat_capacity: f64,
+        contact_length: Option<&str>,
+        contact_length_value: f64,
+        heat_area: &str,
+        tolerance: f64,
+    ) -> PyResult<Self> {
+        let build = || -> rubbertrac_core::Result<FlashTemperature> {
+            let rubber = Body::new(
+                ("rubber_conductivity", "rubber_heat_capacity"),
+                rubber_conductivity,
+                rubber_heat_capacity,
+            )?;
+            let road = match (road_conductivity, road_effusivity) {
+                (Some(_), Some(e)) => {
+                    return Err(rubbertrac_core::Error::parameter(
+                        "road_effusivity",
+                        e,
+                        "not given together with road_conductivity (the road is (k, ρc) or (e, ρc))",
+                    ))
+                }
+                (Some(k), None) => {
+                    Body::new(("road_conductivity", "road_heat_capacity"), k, road_heat_capacity)?
+                }
+                (None, Some(e)) => {
+                    Body::from_effusivity(("road_effusivity", "road_heat_capacity"), e, road_heat_capacity)?
+                }
+                (None, None) => {
+                    return Err(rubbertrac_core::Error::parameter(
+                        "road_effusivity",
+                        "None",
+                        "given, or road_conductivity",
+                    ))
+                }
+            };
+            let l = match contact_length {
+                Some(name) => ContactLength::parse(name)?,
+                None => ContactLength::fixed(contact_length_value)?,
+            };
+            FlashTemperature::new(rubber, road, l, HeatArea::parse(heat_area)?, tolerance)
+        };
+        build().map(|inner| FlashKernel { inner }).map_err(to_py)
+    }
+
+    /// ΔT (K) for flux q (W/m²), velocity v (m/s) and contact length ℓ_c (m), arrays of one length.
+    fn rise<'py>(
+        &self,
+        py: Python<'py>,
+        flux: PyReadonlyArray1<'py, f64>,
+        velocity: PyReadonlyArray1<'py, f64>,
+        length: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Array<'py, f64>> {
+        let (q, v, l) =
+            (slice1("flux", &flux)?, slice1("velocity", &velocity)?, slice1("contact_length", &length)?);
+        check_rise_inputs(q, v, l).map_err(to_py)?;
+        let th = &self.inner;
+        let out: Vec<f64> = (0..q.len()).map(|i| th.rise(q[i], v[i], l[i])).collect();
+        Ok(out.into_pyarray(py))
+    }
+
+    /// The rubber's share of the heat at velocity v (m/s) and contact length ℓ_c (m).
+    fn rubber_share<'py>(
+        &self,
+        py: Python<'py>,
+        velocity: PyReadonlyArray1<'py, f64>,
+        length: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Array<'py, f64>> {
+        let (v, l) = (slice1("velocity", &velocity)?, slice1("contact_length", &length)?);
+        check_rise_inputs(&[], v, l).map_err(to_py)?;
+        let th = &self.inner;
+        let out: Vec<f64> = v.iter().zip(l).map(|(&v, &l)| th.rubber_share(v, l)).collect();
+        Ok(out.into_pyarray(py))
+    }
+
+    /// ((k, ρc) of the rubber, (k, ρc) of the road).
+    fn bodies(&self) -> ((f64, f64), (f64, f64)) {
+        let (r, s) = (self.inner.rubber, self.inner.road);
+        ((r.conductivity, r.heat_capacity), (s.conductivity, s.heat_capacity))
+    }
+}
+
 /// A compound on a track, ready to evaluate friction maps (Eqs. 10–17).
 #[pyclass(frozen, module = "rubbertrac_rs._core")]
 pub struct FrictionKernel {
@@ -112,7 +219,7 @@ impl FrictionKernel {
     /// ("table", [v..., τ...]) | ("per_point", []); `prefactor` = name or None with
     /// `prefactor_value`; `spectrum_length` the name of ℓ in Eq. 11.
     #[new]
-    #[pyo3(signature = (track, distribution, material, tau_kind, tau_values, b, prefactor, prefactor_value, spectrum_length="xi_perp"))]
+    #[pyo3(signature = (track, distribution, material, tau_kind, tau_values, b, prefactor, prefactor_value, spectrum_length="xi_perp", thermal=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -125,6 +232,7 @@ impl FrictionKernel {
         prefactor: Option<&str>,
         prefactor_value: f64,
         spectrum_length: &str,
+        thermal: Option<PyRef<'_, FlashKernel>>,
     ) -> PyResult<Self> {
         let tp = TrackParams::new(track.0, track.1, track.2, track.3, track.4, track.5).map_err(to_py)?;
         let tv = slice1("tau_s", &tau_values)?;
@@ -151,7 +259,15 @@ impl FrictionKernel {
         let options = ModelOptions { b, prefactor: pf, spectrum_length: ell };
         let dist = distribution.inner.clone();
         let curve = material.curve().clone();
-        let inner = py.detach(|| FrictionModel::new(tp, &dist, curve, tau, options)).map_err(to_py)?;
+        let th = thermal.map(|t| t.inner);
+        let inner = py
+            .detach(|| {
+                FrictionModel::new(tp, &dist, curve, tau, options).map(|m| match th {
+                    Some(t) => m.with_thermal(t),
+                    None => m,
+                })
+            })
+            .map_err(to_py)?;
         Ok(FrictionKernel { inner })
     }
 
@@ -191,6 +307,8 @@ impl FrictionKernel {
             ("contact_area", r.contact_area),
             ("hysteresis_integral", r.hysteresis_integral),
             ("tau_s", r.tau_s),
+            ("contact_temperature", r.contact_temperature),
+            ("temperature_rise", r.temperature_rise),
         ] {
             d.set_item(name, col.into_pyarray(py))?;
         }
@@ -205,6 +323,8 @@ impl FrictionKernel {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<HeightDistributionKernel>()?;
     m.add_class::<FrictionKernel>()?;
+    m.add_class::<FlashKernel>()?;
+    m.add_function(wrap_pyfunction!(flash_defaults, m)?)?;
     m.add_function(wrap_pyfunction!(gw, m)?)?;
     m.add_function(wrap_pyfunction!(readings, m)?)?;
     m.add_function(wrap_pyfunction!(named_readings, m)?)?;

@@ -4,10 +4,14 @@
 //! * [`adhesion`] — the interfacial shear strength τ_s(v) and μ_adh = (τ_s/σ0)(A_c/A_0) (Eq. 16).
 //! * [`model`] — μ_k = μ_hys + μ_adh (Eq. 10) over broadcast (σ0, v, T) maps, in parallel,
 //!   with the work shared by the points of one (v, T) done once.
+//! * [`thermal`] — frictional heating (docs/model.md §8): the flash temperature of a sliding
+//!   contact and the per-point contact temperature T_c = T_bulk + ΔT(μ_k(T_c)).
 
 pub mod adhesion;
 pub mod hysteresis;
 pub mod model;
+pub mod thermal;
 
 pub use adhesion::ShearStrength;
 pub use model::{FrictionMap, FrictionModel, ModelOptions};
+pub use thermal::{Body, FlashTemperature};

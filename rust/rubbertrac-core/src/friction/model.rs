@@ -11,6 +11,11 @@
 //! 3. the (v, T) pairs shared by at least [`HYSTERESIS_TABLE_MIN_POINTS`] points: the
 //!    cumulative panel integrals of K up to their largest ln(ξ∥/λ_min);
 //! 4. the points: K from the table plus the last partial panel, μ_hys, μ_adh, μ_k.
+//!
+//! With frictional heating ([`FrictionModel::with_thermal`], docs/model.md §8) every point has
+//! its own contact temperature and the passes are replaced by one: per point, the fixed point
+//! T_c = T_bulk + ΔT(μ_k(σ0, v, T_c)) by Brent's method, each evaluation of the chain at a
+//! trial T taking K from one [`crate::friction::hysteresis::LossTable`] of the whole call ([`crate::friction::thermal`]).
 
 use rayon::prelude::*;
 
@@ -19,6 +24,7 @@ use crate::contact::{GapSolver, HeightDistribution};
 use crate::error::{Error, Result};
 use crate::friction::adhesion::{mu_adh, ShearStrength};
 use crate::friction::hysteresis::{mu_hys, Integrand};
+use crate::friction::thermal::FlashTemperature;
 use crate::material::{MasterCurve, Source};
 use crate::readings::{HysteresisPrefactor, SpectrumLength};
 use crate::tolerances::HYSTERESIS_TABLE_MIN_POINTS;
@@ -48,13 +54,14 @@ impl Default for ModelOptions {
 /// A compound on a track, ready to evaluate friction maps.
 #[derive(Debug, Clone)]
 pub struct FrictionModel {
-    track: TrackParams,
-    gap: GapSolver,
-    curve: MasterCurve,
-    tau: ShearStrength,
-    b: f64,
-    prefactor: HysteresisPrefactor,
-    spectrum_length: f64,
+    pub(super) track: TrackParams,
+    pub(super) gap: GapSolver,
+    pub(super) curve: MasterCurve,
+    pub(super) tau: ShearStrength,
+    pub(super) b: f64,
+    pub(super) prefactor: HysteresisPrefactor,
+    pub(super) spectrum_length: f64,
+    thermal: Option<FlashTemperature>,
 }
 
 /// Every field of the chain per point (each of length n).
@@ -90,20 +97,25 @@ pub struct FrictionMap {
     pub solved: Vec<bool>,
     /// The excitation window, reduced to T_ref, leaves a tabulated master curve.
     pub extrapolated: Vec<bool>,
+    /// T_c (°C), at which every other field is evaluated: the input temperature without
+    /// heating, T_bulk + ΔT with it (docs/model.md §8); NaN where not solved.
+    pub contact_temperature: Vec<f64>,
+    /// ΔT = T_c − T_bulk (K): 0 without heating; NaN where not solved.
+    pub temperature_rise: Vec<f64>,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
-struct Point {
-    c: Coupling,
-    penetration: f64,
-    k: f64,
-    mu_hys: f64,
-    mu_adh: f64,
-    tau: f64,
-    omega_min: f64,
+pub(super) struct Point {
+    pub(super) c: Coupling,
+    pub(super) penetration: f64,
+    pub(super) k: f64,
+    pub(super) mu_hys: f64,
+    pub(super) mu_adh: f64,
+    pub(super) tau: f64,
+    pub(super) omega_min: f64,
 }
 
-fn at(a: &[f64], i: usize) -> f64 {
+pub(super) fn at(a: &[f64], i: usize) -> f64 {
     a[if a.len() == 1 { 0 } else { i }]
 }
 
@@ -130,7 +142,21 @@ impl FrictionModel {
             b,
             prefactor: options.prefactor,
             spectrum_length: ell,
+            thermal: None,
         })
+    }
+
+    /// The same model with frictional heating (docs/model.md §8): μ_k and every field at the
+    /// contact temperature T_c = T_bulk + ΔT, the `temperature` of [`FrictionModel::evaluate`]
+    /// being T_bulk.
+    pub fn with_thermal(mut self, thermal: FlashTemperature) -> Self {
+        self.thermal = Some(thermal);
+        self
+    }
+
+    /// The heating model, if any.
+    pub fn thermal(&self) -> Option<&FlashTemperature> {
+        self.thermal.as_ref()
     }
 
     /// The track.
@@ -201,6 +227,9 @@ impl FrictionModel {
                     format!("value {} at index {i}; must be finite and >= 0 (Pa)", tp[i]),
                 ));
             }
+        }
+        if let Some(th) = &self.thermal {
+            return self.evaluate_thermal(th, n, pressure, velocity, temperature, tau_points);
         }
         // (v, T) groups
         let (group_of, keys) = if velocity.len() == 1 && temperature.len() == 1 {
@@ -290,6 +319,23 @@ impl FrictionModel {
             pt.mu_adh = mu_adh(pt.tau, p, pt.c.contact_area);
             Ok(())
         })?;
+        self.refuse_extrapolated(&points, |i| at(temperature, i))?;
+        let mut m = self.columns(&points);
+        m.contact_temperature = (0..n)
+            .into_par_iter()
+            .map(|i| if points[i].c.solved { at(temperature, i) } else { f64::NAN })
+            .collect();
+        m.temperature_rise = points.par_iter().map(|p| if p.c.solved { 0.0 } else { f64::NAN }).collect();
+        Ok(m)
+    }
+
+    /// For a tabulated master curve without extrapolation: the first point whose excitation
+    /// window (at its temperature `temp(i)`) leaves the table is refused.
+    pub(super) fn refuse_extrapolated(
+        &self,
+        points: &[Point],
+        temp: impl Fn(usize) -> f64 + Sync,
+    ) -> Result<()> {
         if let Source::Table(t) = self.curve.source() {
             if !t.extrapolate() {
                 if let Some(i) = points.par_iter().position_first(|pt| pt.c.extrapolated) {
@@ -303,12 +349,17 @@ impl FrictionModel {
                              build it with extrapolate=True to continue it (flagged)",
                             pt.omega_min,
                             pt.c.omega_max,
-                            at(temperature, i)
+                            temp(i)
                         ),
                     ));
                 }
             }
         }
+        Ok(())
+    }
+
+    /// The columns of the chain from the points (without the temperature columns).
+    pub(super) fn columns(&self, points: &[Point]) -> FrictionMap {
         let mut m = FrictionMap::default();
         let col = |f: &(dyn Fn(&Point) -> f64 + Sync)| -> Vec<f64> { points.par_iter().map(f).collect() };
         m.mu_hys = col(&|p| p.mu_hys);
@@ -326,7 +377,7 @@ impl FrictionModel {
         m.confined = points.par_iter().map(|p| p.c.confined).collect();
         m.solved = points.par_iter().map(|p| p.c.solved).collect();
         m.extrapolated = points.par_iter().map(|p| p.c.extrapolated).collect();
-        Ok(m)
+        m
     }
 }
 
