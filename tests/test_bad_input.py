@@ -1432,6 +1432,63 @@ for _id, _args, _name in [
     ("shapes", (np.ones(3) * 3e5, np.ones(2), 20.0), "broadcast"),
 ]:
     case("FrictionModel.evaluate", _id, functools.partial(_ev, *_args), D, _name)
+FT = rt.FlashTemperature
+for _id, _kw, _name in [
+    ("rubber_conductivity-zero", {"rubber_conductivity": 0.0}, "rubber_conductivity"),
+    ("rubber_conductivity-nan", {"rubber_conductivity": NAN}, "rubber_conductivity"),
+    ("rubber_heat_capacity-negative", {"rubber_heat_capacity": -1.0}, "rubber_heat_capacity"),
+    ("road_effusivity-inf", {"road_effusivity": INF}, "road_effusivity"),
+    ("road_conductivity-zero", {"road_conductivity": 0.0}, "road_conductivity"),
+    ("road-both", {"road_conductivity": 2.0, "road_effusivity": 1800.0}, "road_effusivity"),
+    ("road_heat_capacity-nan", {"road_heat_capacity": NAN}, "road_heat_capacity"),
+    ("contact_length-unknown", {"contact_length": "sigma"}, "contact_length"),
+    ("contact_length-negative", {"contact_length": -1e-3}, "contact_length"),
+    ("heat_area-unknown", {"heat_area": "apparent"}, "heat_area"),
+    ("tolerance-zero", {"tolerance": 0.0}, "tolerance"),
+    ("rubber_conductivity-str", {"rubber_conductivity": "0.25"}, "rubber_conductivity"),
+]:
+    case("FlashTemperature", _id, functools.partial(FT, **_kw), P, _name)
+_FLASH = FT()
+case(
+    "FlashTemperature.temperature_rise",
+    "velocity-zero",
+    lambda: _FLASH.temperature_rise(1e5, 0.0, 1e-2),
+    D,
+    "velocity",
+)
+case(
+    "FlashTemperature.temperature_rise",
+    "flux-negative",
+    lambda: _FLASH.temperature_rise(-1.0, 1.0, 1e-2),
+    D,
+    "flux",
+)
+case(
+    "FlashTemperature.temperature_rise",
+    "shapes",
+    lambda: _FLASH.temperature_rise([1.0, 2.0], [1.0] * 3, 1e-2),
+    D,
+    "broadcast",
+)
+case(
+    "FlashTemperature.rubber_share",
+    "contact_length-nan",
+    lambda: _FLASH.rubber_share(1.0, NAN),
+    D,
+    "contact_length",
+)
+case(
+    "FrictionModel", "thermal-str", lambda: FM(_TR, _SBR, tau_s=1e6, thermal="flash"), P, "thermal"
+)
+case(
+    "FrictionModel.evaluate",
+    "thermal-contact-temperature-beyond-range",
+    lambda: FM(_TR, _SBR.with_temperature_range(-20.0, 40.0), tau_s=1e6, thermal=_FLASH).evaluate(
+        3e5, [0.01, 20.0], 30.0
+    ),
+    rt.ConvergenceError,
+    "point 1",
+)
 _MT_NOEXT = rt.MasterCurve.from_table(
     np.logspace(0, 3, 8), np.full(8, 3e6), np.full(8, 5e5), t_ref=20.0
 )
@@ -1617,6 +1674,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         for m in ("gaussian", "empirical", "histogram", "from_track", "affine")
     }
     public |= {f"FrictionModel.{m}" for m in ("evaluate", "load_exponent", "footprint_regions")}
+    public |= {f"FlashTemperature.{m}" for m in ("temperature_rise", "rubber_share")}
     public |= {"MasterCurve.fit_prony", "MasterCurve.from_isotherms", "WLF.fit", "Arrhenius.fit"}
     short = {"hdc": "height_difference_correlation"}
     covered = {short.get(c, c) for c in COVERED}
@@ -2253,7 +2311,7 @@ def test_every_core_function_is_called_with_bad_input() -> None:
         n.split("-")[0] for n in CORE_SCALAR_CASES
     }
     # no arguments, nothing to refuse
-    argless = {"get_num_threads", "named_readings"}
+    argless = {"get_num_threads", "named_readings", "flash_defaults"}
     assert functions - argless <= covered, sorted(functions - covered)
 
 

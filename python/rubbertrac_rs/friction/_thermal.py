@@ -112,7 +112,7 @@ class FlashTemperature:
     >>> e = np.sqrt(0.25 * 1.9e6)
     >>> high_pe = 2 * q * np.sqrt(4.2e-3 / 1.0) / (np.sqrt(np.pi) * (e + 1800.0))
     >>> bool(abs(dt / high_pe - 1) < 1e-3), round(float(dt), 2)
-    (True, 8.91)
+    (True, 8.81)
     >>> sbr = rt.representative_compound()
     >>> track = rt.Track(2.35, 1.18e-3, 4.2e-3)
     >>> hot = rt.FrictionModel(track, sbr, tau_s=1e6, thermal=th).evaluate(3e5, 1.0, 20.0)
@@ -262,7 +262,9 @@ class FlashTemperature:
         flat = [np.ascontiguousarray(np.broadcast_to(a, shape)).reshape(-1) for a in arrays]
         return flat, shape
 
-    def temperature_rise(self, flux: ArrayLike, velocity: ArrayLike, contact_length: ArrayLike) -> Any:
+    def temperature_rise(
+        self, flux: ArrayLike, velocity: ArrayLike, contact_length: ArrayLike
+    ) -> Any:
         """The maximum surface temperature rise ΔT = q/(h_rubber + h_road), in K.
 
         The closed form of the class docstring, broadcast like a NumPy ufunc.
@@ -314,7 +316,9 @@ class FlashTemperature:
         InvalidDataError
             Values outside their domain or shapes that do not broadcast.
         """
-        (v, ell), shape = self._broadcast([("velocity", velocity), ("contact_length", contact_length)])
+        (v, ell), shape = self._broadcast(
+            [("velocity", velocity), ("contact_length", contact_length)]
+        )
         return self._kernel.rubber_share(v, ell).reshape(shape)[()]
 
 

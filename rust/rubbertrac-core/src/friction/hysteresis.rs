@@ -119,19 +119,23 @@ const GL_W: [f64; THERMAL_END_GAUSS_POINTS] = [
 /// inside the window plus the two partial end panels (Gauss–Legendre): every term is positive,
 /// so nothing cancels.
 pub struct LossTable {
-    w_lo: f64,
+    /// The first node is `first` Δ: nodes on one lattice of Δ, so that every table holds the
+    /// same panel values wherever it starts (a map equals its points evaluated one by one).
+    first: i64,
     panels: Vec<f64>,
     exponent: f64,
     prefactor: f64,
 }
 
 impl LossTable {
-    /// The table over [`w_lo`, `w_hi`] (extended to whole panels) for `curve` on `track`;
-    /// panels in parallel (call inside the crate's pool).
+    /// The table over [`w_lo`, `w_hi`] (extended to whole panels of the lattice jΔ) for
+    /// `curve` on `track`; panels in parallel (call inside the crate's pool).
     pub fn new(track: &TrackParams, curve: &MasterCurve, w_lo: f64, w_hi: f64) -> Result<Self> {
-        let m = ((w_hi - w_lo) / THERMAL_TABLE_STEP).ceil().max(1.0) as usize;
+        let first = (w_lo / THERMAL_TABLE_STEP).floor() as i64;
+        let last = ((w_hi / THERMAL_TABLE_STEP).ceil() as i64).max(first + 1);
+        let m = (last - first) as usize;
         let mut t = LossTable {
-            w_lo,
+            first,
             panels: Vec::new(),
             exponent: 2.0 * track.d - 5.0,
             prefactor: (3.0 - track.d) * track.xi_perp * track.xi_perp / track.xi_par,
@@ -157,12 +161,12 @@ impl LossTable {
 
     #[inline]
     fn node(&self, j: usize) -> f64 {
-        self.w_lo + j as f64 * THERMAL_TABLE_STEP
+        (self.first + j as i64) as f64 * THERMAL_TABLE_STEP
     }
 
     /// The covered range of w.
     pub fn range(&self) -> (f64, f64) {
-        (self.w_lo, self.node(self.panels.len()))
+        (self.node(0), self.node(self.panels.len()))
     }
 
     #[inline]
@@ -193,8 +197,9 @@ impl LossTable {
         if !(w0 >= lo && w1 <= hi) {
             return None;
         }
-        let j0 = ((w0 - lo) / THERMAL_TABLE_STEP).ceil() as usize;
-        let j1 = (((w1 - lo) / THERMAL_TABLE_STEP).floor() as usize).min(self.panels.len());
+        let j0 = ((w0 / THERMAL_TABLE_STEP).ceil() as i64 - self.first).max(0) as usize;
+        let j1 =
+            (((w1 / THERMAL_TABLE_STEP).floor() as i64 - self.first).max(0) as usize).min(self.panels.len());
         let s = if j0 >= j1 {
             self.gauss(curve, w0, w1)
         } else {

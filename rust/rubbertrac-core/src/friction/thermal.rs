@@ -470,3 +470,7 @@ impl FrictionModel {
         Ok(m)
     }
 }
+
+#[cfg(test)]
+#[path = "tests/thermal.rs"]
+mod tests;
