@@ -9,6 +9,10 @@
    φ) with a 17-term Prony SBR and WLF shift; beside it the SciPy reference chain of
    tests/friction_reference.py (brentq, quad, per point) on random points of the same map, and
    the ratio of the times per point. The largest relative difference on those points is printed.
+   Beside it the same map with frictional heating (``thermal=rt.FlashTemperature()``,
+   docs/model.md §8: every point its own contact temperature, solved per point), with the
+   largest residual |T_c − T_bulk − ΔT(μ_k(T_c))| on random points of the map, μ_k
+   recomputed by the isothermal model at T_c.
 2. F_{3/2} of an empirical distribution (skewed samples): construction (sort, suffix sums,
    tree) and evaluation at 10³ gaps, beside the NumPy brute-force sum at a few of the gaps.
 """
@@ -62,6 +66,21 @@ def bench_map(m: int, n_ref: int, repeat: int) -> None:
         f"SciPy reference {t_ref * 1e3:.1f} ms/point on {n_ref} points; "
         f"per-point ratio {t_ref / (t_ours / n):.0f}x; max rel diff of mu {diff:.1e}; "
         f"confined {int(np.sum(r.confined))}, unsolved {int(np.sum(~r.solved))}"
+    )
+    th = rt.FlashTemperature()
+    hot = rt.FrictionModel(track, SBR, tau_s=1e6, thermal=th)
+    t_hot, h = best(lambda: hot.evaluate(p, v, T), repeat)
+    res = 0.0
+    for i, j, k in idx:
+        pp, vv, tb = float(p[i, 0, 0]), float(v[0, j, 0]), float(T[0, 0, k])
+        tc = float(h.contact_temperature[i, j, k])
+        mu = float(model.evaluate(pp, vv, tc).mu)
+        res = max(res, abs(tc - tb - float(th.temperature_rise(mu * pp * vv, vv, track.xi_par))))
+    print(
+        f"thermal friction map {m}x{m}x{m} = {n} points: {t_hot:.3f} s "
+        f"({t_hot / n * 1e6:.2f} us/point, {t_hot / t_ours:.1f}x the isothermal map); "
+        f"max temperature rise {float(np.nanmax(h.temperature_rise)):.1f} K; "
+        f"max fixed-point residual {res:.1e} K on {n_ref} points"
     )
 
 
