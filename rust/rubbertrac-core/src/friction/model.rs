@@ -383,4 +383,4 @@ impl FrictionModel {
 
 #[cfg(test)]
 #[path = "tests/model.rs"]
-mod tests;
+pub(super) mod tests;

@@ -2,7 +2,7 @@ use super::*;
 use crate::contact::gw::HeightDistribution;
 use crate::material::{Prony, Shift, Source};
 
-fn sbr() -> MasterCurve {
+pub(crate) fn sbr() -> MasterCurve {
     let tau: Vec<f64> = (0..17).map(|i| 10f64.powf(-9.0 + 0.5 * i as f64)).collect();
     let w: f64 = tau.iter().map(|t| t.powf(-0.22)).sum();
     let g: Vec<f64> = tau.iter().map(|t| 2e6 * t.powf(-0.22) / w * 17.0).collect();
@@ -10,7 +10,7 @@ fn sbr() -> MasterCurve {
     MasterCurve::new(Source::Prony(p), 20.0, Some(Shift::wlf(8.86, 101.6, 20.0).unwrap())).unwrap()
 }
 
-fn model(dist: &HeightDistribution) -> FrictionModel {
+pub(crate) fn model(dist: &HeightDistribution) -> FrictionModel {
     let tr = TrackParams::new(2.35, 1.18e-3, 4.2e-3, 1.18e-3 / 2f64.sqrt(), 0.85, 0.35e-3).unwrap();
     FrictionModel::new(tr, dist, sbr(), ShearStrength::constant(1e6).unwrap(), ModelOptions::default())
         .unwrap()

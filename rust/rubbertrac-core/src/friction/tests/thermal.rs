@@ -1,27 +1,13 @@
 use super::*;
 use crate::contact::coupling::TrackParams;
 use crate::contact::gw::HeightDistribution;
+use crate::friction::model::tests::{model, sbr};
 use crate::friction::{ModelOptions, ShearStrength};
-use crate::material::{MasterCurve, Prony, Shift, Source};
 
 fn flash() -> FlashTemperature {
     let rubber = Body::new(("k", "c"), 0.25, 1.9e6).unwrap();
     let road = Body::from_effusivity(("e", "c"), 1800.0, 2.0e6).unwrap();
     FlashTemperature::new(rubber, road, ContactLength::XiPar, HeatArea::Nominal, 1e-12).unwrap()
-}
-
-fn sbr() -> MasterCurve {
-    let tau: Vec<f64> = (0..17).map(|i| 10f64.powf(-9.0 + 0.5 * i as f64)).collect();
-    let w: f64 = tau.iter().map(|t| t.powf(-0.22)).sum();
-    let g: Vec<f64> = tau.iter().map(|t| 2e6 * t.powf(-0.22) / w * 17.0).collect();
-    let p = Prony::new(1.2e6, &g, &tau).unwrap();
-    MasterCurve::new(Source::Prony(p), 20.0, Some(Shift::wlf(8.86, 101.6, 20.0).unwrap())).unwrap()
-}
-
-fn model(dist: &HeightDistribution) -> FrictionModel {
-    let tr = TrackParams::new(2.35, 1.18e-3, 4.2e-3, 1.18e-3 / 2f64.sqrt(), 0.85, 0.35e-3).unwrap();
-    FrictionModel::new(tr, dist, sbr(), ShearStrength::constant(1e6).unwrap(), ModelOptions::default())
-        .unwrap()
 }
 
 #[test]
