@@ -272,3 +272,14 @@ def test_docstring_examples_of_the_flash_temperature_run() -> None:
 
     result = doctest.testmod(thermal_module)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_the_tire_hand_over_evaluates_the_heated_model() -> None:
+    # FrictionModel.tire samples μ_k through evaluate: the locked wheel of the heated model is
+    # the patch integral of the heated μ_k, below the isothermal one at 20 m/s
+    geom = (4000.0, 0.15, 0.2, 3e7)
+    locked = [
+        float(m.tire(*geom, mu_s=1.2, vehicle_speed=20.0, temperature=20.0).curve([1.0]).mu[0])
+        for m in (ISO, HOT)
+    ]
+    assert locked[1] < 0.9 * locked[0]
