@@ -167,5 +167,14 @@ def test_analyse_default_runs_friction_and_the_tire_on_the_built_in_compound(def
     # μ_k = μ_hys + μ_adh (Eq. 10) at every velocity, all of a rubber's magnitude
     np.testing.assert_allclose(mu, np.array(f["mu_hys"]) + np.array(f["mu_adh"]), rtol=1e-12)
     assert np.all((mu > 0.01) & (mu < 3.0))
-    tire = f["tire"]
-    assert 0.0 < tire["peak_slip"] <= 1.0 and tire["peak_mu"] >= tire["locked_mu"] > 0.0
+    # with flash heating (the demo's default) the contact is hotter than the bulk, more so
+    # the faster it slides
+    tc = np.array(f["contact_temperature"])
+    assert f["thermal"] and np.all(tc > f["temperature"]) and np.all(np.diff(tc) > 0)
+    tires = f["tire"]
+    assert [t["vehicle_speed"] for t in tires] == [10.0, 20.0, 30.0]
+    for t in tires:
+        # Fig. 2 of the paper: an interior peak at the slips where tires peak
+        assert 0.03 <= t["peak_slip"] <= 0.25 and t["peak_mu"] > t["locked_mu"] > 0.0
+    locked = [t["locked_mu"] for t in tires]
+    assert locked[0] > locked[1] > locked[2]  # the locked-wheel μ falls with vehicle speed

@@ -519,7 +519,7 @@ def test_representative_compound_has_the_published_magnitudes_it_claims() -> Non
         rt.WLF(17.44, 51.6, -45.0).log_at([-50.0, 0.0]) - rt.WLF(17.44, 51.6, -45.0).log_at(20.0),
         rtol=1e-12,
     )
-    assert c.temperature_range == (-70.0, 150.0)
+    assert c.temperature_range == (-70.0, 300.0)
     g_inf, g, tau = c.terms  # type: ignore[misc]
     assert g.size == 41 and tau[0] == pytest.approx(1e-16) and tau[-1] == pytest.approx(1e4)
     assert g.min() > 0
@@ -624,7 +624,7 @@ def test_payne_corrected_loss_compliance_is_the_papers_tire_value() -> None:
     # the library: with_payne, and the convenience argument, give the same curve
     for strained in (c.with_payne(k, 0.1), rt.representative_compound(strain_amplitude=0.1)):
         assert strained.strain_amplitude == 0.1 and isinstance(strained.payne, rt.Kraus)
-        assert strained.temperature_range == (-70.0, 150.0)
+        assert strained.temperature_range == (-70.0, 300.0)
         np.testing.assert_allclose(strained.loss_compliance(W10, T), j_payne, rtol=1e-12)
     np.testing.assert_array_equal(rt.representative_compound(None).loss(W10, T), c.loss(W10, T))
     for bad in (-0.1, float("nan"), "x"):

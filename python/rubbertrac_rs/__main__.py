@@ -1,9 +1,13 @@
 """Command line: ``python -m rubbertrac_rs analyse [scan]`` (also installed as ``rubbertrac``).
 
-Runs the surface pipeline of MODEL.md §1 on a scan — by default the bundled CAPTIF road profile —
-and prints what the friction model needs of the road: the self-affine descriptors D, ξ⊥, ξ∥
-from C_z (Eq. 8) with their standard errors, the cross-check from the PSD (Eq. 9), the height
-distribution and the summit parameters s and z_0. Writes a plot of C_z and the fit.
+Runs the surface pipeline of docs/model.md §1 on a scan — by default the bundled CAPTIF road
+profile — and prints what the friction model needs of the road: the self-affine descriptors
+D, ξ⊥, ξ∥ from C_z, both the spectrum-consistent set the friction chain takes (the C_z implied
+by Eq. 9) and the paper's Eq. 8 corner fit (Fig. 3), with their standard errors, the
+cross-check from the PSD (Eq. 9), the height distribution and the summit parameters s and
+z_0; then the friction of the built-in compound on the track and the brush tire's μ–slip
+curves at several vehicle speeds, with frictional heating (docs/model.md §8) unless
+--isothermal. Writes plots of C_z and the fits and of friction and μ–slip.
 """
 
 from __future__ import annotations
@@ -40,17 +44,23 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
     )
 
     hdc = rt.height_difference_correlation(z, dx, lags="log", n_lags=128)
-    fit = track.descriptors
+    fit9 = track.descriptors  # what the friction chain takes (Eq. 9 set)
+    fit = track.paper_descriptors  # the paper's Eq. 8 corner fit (Fig. 3)
+    assert fit is not None
     nperseg = min(args.nperseg, z.shape[-1])
     psd, fit_psd, psd_error = _psd_cross_check(z, dx, nperseg, args.max_gap)
     stats = track.height_statistics
     summ = track.summit_statistics
 
-    lo, hi = fit.lag_range
-    print(f"C_z fit   (Eq. 8, lags {lo * 1e3:.3g}–{hi * 1e3:.3g} mm, {fit.n_points} points)")
-    print(f"          D      = {fit.D:.3f} ± {fit.D_err:.3f}")
-    print(f"          ξ⊥     = {fit.xi_perp * 1e3:.3f} ± {fit.xi_perp_err * 1e3:.3f} mm")
-    print(f"          ξ∥     = {fit.xi_par * 1e3:.3f} ± {fit.xi_par_err * 1e3:.3f} mm")
+    for label, f in (
+        (f"Eq. {fit9.model[2:]}, the friction model's descriptors", fit9),
+        ("Eq. 8, the paper's Fig. 3 way to report a track", fit),
+    ):
+        lo, hi = f.lag_range
+        print(f"C_z fit   ({label}; lags {lo * 1e3:.3g}–{hi * 1e3:.3g} mm, {f.n_points} points)")
+        print(f"          D      = {f.D:.3f} ± {f.D_err:.3f}")
+        print(f"          ξ⊥     = {f.xi_perp * 1e3:.3f} ± {f.xi_perp_err * 1e3:.3f} mm")
+        print(f"          ξ∥     = {f.xi_par * 1e3:.3f} ± {f.xi_par_err * 1e3:.3f} mm")
     if psd is not None:
         print(
             f"PSD fit   (Eq. 9, Welch {psd.n_segments} segments of {nperseg}, "
@@ -71,7 +81,8 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
         f"kurtosis = {stats.kurtosis:.3f}"
     )
     print(
-        f"summits   window ξ∥: {summ.count} summits, s = {summ.scale:.3f}, "
+        f"summits   window ξ∥ (Eq. 8) = {summ.window * 1e3:.3g} mm: {summ.count} summits, "
+        f"s = {summ.scale:.3f}, "
         f"z_0 = {summ.shift * 1e3:.3f} mm"
     )
 
@@ -89,6 +100,16 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
             "xi_par": fit.xi_par,
             "xi_par_err": fit.xi_par_err,
             "lag_range": list(fit.lag_range),
+        },
+        "hdc_fit_eq9": {
+            "D": fit9.D,
+            "D_err": fit9.D_err,
+            "xi_perp": fit9.xi_perp,
+            "xi_perp_err": fit9.xi_perp_err,
+            "xi_par": fit9.xi_par,
+            "xi_par_err": fit9.xi_par_err,
+            "lag_range": list(fit9.lag_range),
+            "model": fit9.model,
         },
         "psd_fit": None
         if fit_psd is None
@@ -111,7 +132,7 @@ def _analyse(args: argparse.Namespace) -> dict[str, Any]:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         png = out / f"{path.stem}.png"
-        _plot(hdc, fit, psd, fit_psd, png, title=path.name)
+        _plot(hdc, fit, fit9, psd, fit_psd, png, title=path.name)
         print(f"plot      {png}")
         result["plot"] = str(png)
         if friction is not None:
@@ -129,22 +150,25 @@ DEMO_GAMMA = 1.2
 
 
 def _friction(track: Any, args: argparse.Namespace) -> dict[str, Any]:
-    """Friction of the built-in compound on the analysed track (Eqs. 10–17) and the brush
-    tire's μ–slip curve from it (Sect. 4)."""
+    """Friction of the built-in compound on the analysed track (Eqs. 10–17), with frictional
+    heating unless ``--isothermal``, and the brush tire's μ–slip curves from it (Sect. 4)."""
     mat = rt.representative_compound()
-    model = rt.FrictionModel(track, mat, tau_s=args.tau_s)
+    thermal = None if args.isothermal else rt.FlashTemperature()
+    model = rt.FrictionModel(track, mat, tau_s=args.tau_s, thermal=thermal)
     T, p0 = args.temperature, args.pressure
-    v = np.logspace(-4, 1, 31)
+    v = np.logspace(-4, 1.5, 34)
     r = model.evaluate(p0, v, T)
+    heat = "isothermal" if thermal is None else "with flash heating (docs/model.md §8)"
     print(
-        f"friction  representative E-SBR compound (built in, not a measurement) on this track: "
-        f"σ0 = {p0 / 1e6:g} MPa, T = {T:g} °C, τ_s = {args.tau_s / 1e6:g} MPa"
+        f"friction  representative E-SBR compound (built in, not a measurement) on this track, "
+        f"{heat}: σ0 = {p0 / 1e6:g} MPa, T = {T:g} °C, τ_s = {args.tau_s / 1e6:g} MPa"
     )
-    print("          v (m/s)   μ_k     μ_hys   μ_adh   λ_min (µm)  window (decades)")
-    for i in range(0, v.size, 5):
+    print("          v (m/s)   μ_k     μ_hys   μ_adh   λ_min (µm)  window (dec)  T_c (°C)")
+    for i in range(0, v.size, 3):
         print(
             f"          {v[i]:8.4f}  {r.mu[i]:.4f}  {r.mu_hys[i]:.4f}  {r.mu_adh[i]:.4f}  "
-            f"{r.lambda_min[i] * 1e6:10.2f}  {np.log10(r.omega_max[i] / r.omega_min[i]):6.2f}"
+            f"{r.lambda_min[i] * 1e6:10.2f}  {np.log10(r.omega_max[i] / r.omega_min[i]):8.2f}"
+            f"  {r.contact_temperature[i]:8.1f}"
         )
     le = model.load_exponent(np.geomspace(0.05e6, 0.6e6, 8), 1.0, T)
     print(
@@ -152,30 +176,43 @@ def _friction(track: Any, args: argparse.Namespace) -> dict[str, Any]:
         f"n = {le.n:.4f}, p_m = {le.reference_pressure / 1e6:g} MPa"
     )
     pm = 1.5 * DEMO_TIRE[0] / (DEMO_TIRE[1] * DEMO_TIRE[2])
-    mu_pm = float(model.evaluate(pm, args.vehicle_speed, T).mu)
-    tire = model.tire(
-        *DEMO_TIRE, mu_s=DEMO_GAMMA * mu_pm, vehicle_speed=args.vehicle_speed, temperature=T
-    )
-    slips = np.linspace(0.0, 1.0, 201)
-    curve = tire.curve(slips)
-    peak = tire.peak()
-    print(
-        f"tire      brush model, F_z = {DEMO_TIRE[0]:g} N, v_x = {args.vehicle_speed:g} m/s, "
-        f"μ_s = {DEMO_GAMMA:g} μ_k(p_m): μ_max = {peak.mu:.4f} at S = {peak.slip:.4f}, "
-        f"locked wheel μ = {curve.mu[-1]:.4f}"
-    )
+    slips = np.linspace(0.0, 1.0, 401)
+    curves = []
+    for vx in args.vehicle_speed:
+        mu_pm = float(model.evaluate(pm, vx, T).mu)
+        tire = model.tire(*DEMO_TIRE, mu_s=DEMO_GAMMA * mu_pm, vehicle_speed=vx, temperature=T)
+        curve = tire.curve(slips)
+        peak = tire.peak()
+        start = float(tire.curve([1e-4]).mu[0]) / 1e-4
+        print(
+            f"tire      brush model, F_z = {DEMO_TIRE[0]:g} N, v_x = {vx:g} m/s, "
+            f"μ_s = {DEMO_GAMMA:g} μ_k(p_m): μ_max = {peak.mu:.4f} at S = {peak.slip:.4f}, "
+            f"locked wheel μ = {curve.mu[-1]:.4f}, μ/S at S = 1e-4: {start:.2f} "
+            f"(C_s/F_z = {tire.C_s / DEMO_TIRE[0]:.2f})"
+        )
+        curves.append({"vehicle_speed": vx, "curve": curve, "peak": peak})
     js = {
         "temperature": T,
         "pressure": p0,
         "tau_s": args.tau_s,
+        "thermal": thermal is not None,
         "velocity": v.tolist(),
         "mu": np.asarray(r.mu).tolist(),
         "mu_hys": np.asarray(r.mu_hys).tolist(),
         "mu_adh": np.asarray(r.mu_adh).tolist(),
+        "contact_temperature": np.asarray(r.contact_temperature).tolist(),
         "load_exponent": {"mu_0": le.mu_0, "n": le.n, "reference_pressure": le.reference_pressure},
-        "tire": {"peak_mu": peak.mu, "peak_slip": peak.slip, "locked_mu": float(curve.mu[-1])},
+        "tire": [
+            {
+                "vehicle_speed": c["vehicle_speed"],
+                "peak_mu": c["peak"].mu,
+                "peak_slip": c["peak"].slip,
+                "locked_mu": float(c["curve"].mu[-1]),
+            }
+            for c in curves
+        ],
     }
-    return {"json": js, "v": v, "r": r, "slips": slips, "curve": curve, "peak": peak}
+    return {"json": js, "v": v, "r": r, "slips": slips, "curves": curves, "heat": heat}
 
 
 def _plot_friction(f: dict[str, Any], png: Path, *, title: str) -> None:
@@ -191,15 +228,17 @@ def _plot_friction(f: dict[str, Any], png: Path, *, title: str) -> None:
     a.semilogx(f["v"], r.mu_adh, "C1:", label="μ_adh (Eq. 16)")
     a.set_xlabel("sliding velocity v (m/s)")
     a.set_ylabel("friction coefficient")
-    a.set_title("representative E-SBR on the track")
+    a.set_title(f"representative E-SBR on the track, {f['heat']}", fontsize=9)
     a.legend()
-    c = f["curve"]
-    b.plot(f["slips"], c.mu, "k-", label="μ = F_x/F_z")
-    b.plot(f["slips"], c.adhesion_ratio, "C2--", label="α_a (stick share)")
-    b.plot([f["peak"].slip], [f["peak"].mu], "ro")
+    for i, c in enumerate(f["curves"]):
+        vx, curve, peak = c["vehicle_speed"], c["curve"], c["peak"]
+        b.plot(f["slips"], curve.mu, f"C{i}-", label=f"μ = F_x/F_z, v_x = {vx:g} m/s")
+        b.plot(f["slips"], curve.adhesion_ratio, f"C{i}:", lw=0.8)
+        b.plot([peak.slip], [peak.mu], f"C{i}o")
     b.set_xlabel("slip S")
+    b.set_ylabel("μ (solid), stick share α_a (dotted)")
     b.set_title("brush tire (Sect. 4) with μ_k(p, v_s)")
-    b.legend()
+    b.legend(fontsize=8)
     fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
@@ -223,7 +262,7 @@ def _psd_cross_check(z: Any, dx: float, nperseg: int, max_gap: int) -> tuple[Any
         return psd, None, str(e)
 
 
-def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) -> None:
+def _plot(hdc: Any, fit: Any, fit9: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -242,6 +281,15 @@ def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) 
             f"ξ∥ = {fit.xi_par * 1e3:.2f} mm"
         ),
     )
+    a.loglog(
+        lam * 1e3,
+        fit9.hdc(lam) * 1e6,
+        "--",
+        label=(
+            f"Eq. 9 C_z: D = {fit9.D:.3f}, ξ⊥ = {fit9.xi_perp * 1e3:.2f} mm, "
+            f"ξ∥ = {fit9.xi_par * 1e3:.2f} mm (friction)"
+        ),
+    )
     a.axvspan(
         fit.lag_range[0] * 1e3, fit.lag_range[1] * 1e3, color="0.9", zorder=0, label="fitted range"
     )
@@ -254,13 +302,24 @@ def _plot(hdc: Any, fit: Any, psd: Any, fit_psd: Any, png: Path, *, title: str) 
         b.loglog(f, psd.psd[1:], "-", lw=0.8, label=f"Welch PSD ({psd.n_segments} segments)")
         if fit_psd is not None:
             b.loglog(f, fit_psd.psd(f), "-", label=f"Eq. 9 fit of the PSD: D = {fit_psd.D:.3f}")
-        b.loglog(f, fit.psd(f), "--", label="Eq. 9 with the $C_z$ descriptors")
+        b.loglog(f, fit9.psd(f), "--", label="Eq. 9 with the friction descriptors")
+        b.loglog(f, fit.psd(f), ":", label="Eq. 9 with the Eq. 8 descriptors")
     b.set_xlabel("f (1/m)")
     b.set_ylabel("S(f) (m³)")
     b.legend(fontsize=8)
     b.set_title("power spectral density")
     fig.savefig(png, dpi=120)
     plt.close(fig)
+
+
+def _speeds(text: str) -> list[float]:
+    try:
+        values = [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a list of speeds: {text!r}") from None
+    if not values or not all(np.isfinite(x) and x > 0 for x in values):
+        raise argparse.ArgumentTypeError(f"speeds must be finite and > 0 (m/s), got {text!r}")
+    return values
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -312,7 +371,16 @@ def main(argv: list[str] | None = None) -> int:
         "--tau-s", type=float, default=1e6, help="friction: interfacial shear strength τ_s, Pa"
     )
     an.add_argument(
-        "--vehicle-speed", type=float, default=20.0, help="tire: vehicle speed v_x, m/s"
+        "--vehicle-speed",
+        type=_speeds,
+        default=[10.0, 20.0, 30.0],
+        help="tire: vehicle speeds v_x, m/s, comma-separated (default: 10,20,30)",
+    )
+    an.add_argument(
+        "--isothermal",
+        action="store_true",
+        help="friction without frictional heating (the paper's equations as printed); "
+        "default: μ_k at the flash temperature of rt.FlashTemperature()",
     )
     an.add_argument(
         "--no-friction", action="store_true", help="surface statistics only (no friction, tire)"

@@ -28,9 +28,13 @@ TG = -45.0
 WLF_C1_TG, WLF_C2_TG = 17.44, 51.6
 #: Reference temperature of the master curve, °C.
 T_REF = 20.0
-#: Declared valid temperatures, °C: T_g − 25 K to T_g + 195 K, where WLF with the universal
-#: constants is customarily used (below T_g the shift is no longer WLF-like).
-VALID_RANGE = (-70.0, 150.0)
+#: Declared valid temperatures, °C: from T_g − 25 K (below T_g the shift is no longer
+#: WLF-like) to 300 °C. WLF with the universal constants is customarily used up to about
+#: T_g + 200 K (150 °C); the range continues it to the contact temperatures that frictional
+#: heating (docs/model.md §8) reaches at tire slip speeds — 150–250 °C for a locked wheel at
+#: 20–30 m/s and 0.3–0.6 MPa on the bundled CAPTIF tracks, where real treads begin to
+#: degrade. Above ~150 °C the curve is a representative extrapolation (the rubbery plateau).
+VALID_RANGE = (-70.0, 300.0)
 
 # --- Relaxation spectrum at T_REF ---------------------------------------------------------------
 
@@ -152,8 +156,9 @@ def representative_compound(strain_amplitude: float | None = None) -> MasterCurv
 
     * glass transition T_g = −45 °C (by DSC; E-SBR grades −55…−40 °C); WLF with the
       universal constants C₁ = 17.44, C₂ = 51.6 K at T_g, referred to 20 °C (C₁ = 7.72,
-      C₂ = 116.6 K); declared valid from −70 to 150 °C (``temperature_range``; other
-      temperatures are refused);
+      C₂ = 116.6 K); declared valid from −70 to 300 °C (``temperature_range``; other
+      temperatures are refused; above ~150 °C, the WLF law continued to the contact
+      temperatures of frictional heating);
     * the spectrum: a polymer band g_i ∝ τ_i^(−0.40) above a glassy edge at τ = 10^−10.25 s
       (at 20 °C) plus a broad log-normal filler band (2.0 MPa, centred at 0.1 s, 2.5 decades
       wide), G∞ = 0.75 MPa, glassy modulus 0.7 GPa;
