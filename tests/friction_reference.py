@@ -1,4 +1,4 @@
-"""A SciPy reference of the whole friction chain (MODEL.md §3–4), per point, for clarity.
+"""A SciPy reference of the whole friction chain (docs/model.md §3–4), per point, for clarity.
 
 brentq for the gap (Eq. 13) and for λ_min (Eq. 15), quad for F_{3/2} and for K (Eq. 11); the
 compound is a Prony series with a WLF shift written out in NumPy. Independent of the Rust code

@@ -79,7 +79,7 @@ def periodogram_numpy(
 
 
 # ------------------------------------------------------------------------------------------
-# Brush tire model (MODEL.md §6): references written for clarity
+# Brush tire model (docs/model.md §6): references written for clarity
 # ------------------------------------------------------------------------------------------
 
 

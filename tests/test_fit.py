@@ -522,7 +522,7 @@ def test_eq8_bias_grows_towards_d_2():
 
 @pytest.mark.parametrize("case", CASES, ids=CASE_IDS)
 def test_eq8_fit_of_eq9_tracks_overestimates_d_and_underestimates_xi_par(case):
-    """The cross-case of MODEL.md: the C_z of an Eq. 9 spectrum bends smoothly into a plateau
+    """The cross-case of docs/model.md: the C_z of an Eq. 9 spectrum bends smoothly into a plateau
     that lies above ξ⊥² (the plateau k adds (3 − D) ξ⊥² to the variance)."""
     d, xp, xl = case
     r = track_fits(case, "eq9")
@@ -531,7 +531,7 @@ def test_eq8_fit_of_eq9_tracks_overestimates_d_and_underestimates_xi_par(case):
     print(f"\nEq. 8 fit on eq9 tracks {case}: D {off[:, 0].mean():+.4f} (expected C_z "
           f"{e[0] - d:+.4f}), ξ⊥ ×{1 + off[:, 1].mean():.3f} (expected ×{e[1] / xp:.3f}), "
           f"ξ∥ ×{1 + off[:, 2].mean():.3f} (expected ×{e[2] / xl:.3f})")  # fmt: skip
-    # Direction on every seed: D too large, ξ∥ too small (MODEL.md: "about 4×").
+    # Direction on every seed: D too large, ξ∥ too small (docs/model.md: "about 4×").
     assert np.all(off[:, 0] > 0.05)  # measured minimum +0.071 (D = 2.5)
     assert np.all(r["hdc"][:, 2] < xl / 2.5)
     # ξ⊥ too large: the C_z plateau is 2·variance = ξ⊥² (1 + 2(3 − D)) on a long track.

@@ -1,4 +1,4 @@
-"""Raw isotherms shifted into master curves, and shift laws fitted (MODEL.md §7).
+"""Raw isotherms shifted into master curves, and shift laws fitted (docs/model.md §7).
 
 References: isotherms cut from a known material (a Prony series under a known WLF law), whose
 shifts must come back; ``scipy.optimize.curve_fit`` for the WLF and Arrhenius fits; and the

@@ -1,4 +1,4 @@
-"""Viscoelastic master curves and shift factors (MODEL.md §7), against NumPy references.
+"""Viscoelastic master curves and shift factors (docs/model.md §7), against NumPy references.
 
 The references below are written for clarity: the Prony sums in their textbook form
 ω²τ²/(1 + ω²τ²), the WLF and Arrhenius laws in °C → K as printed, and SciPy's

@@ -1,4 +1,5 @@
-"""Prony series fitted by non-negative least squares (MODEL.md §7), against SciPy and closed forms.
+"""Prony series fitted by non-negative least squares (docs/model.md §7), against SciPy and
+closed forms.
 
 References: ``scipy.optimize.nnls`` for the NNLS core (an independent Lawson–Hanson in
 Fortran/C), the textbook Prony sums written out in NumPy, and a Kramers–Kronig estimate in

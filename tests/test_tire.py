@@ -1,4 +1,4 @@
-"""The brush tire model (MODEL.md §5–6, Sect. 4): closed forms, references, invariants.
+"""The brush tire model (docs/model.md §5–6, Sect. 4): closed forms, references, invariants.
 
 References are in ``tests/reference.py``: the breakaway point by ``scipy.optimize.brentq``
 (in ln(α_a/α_s), independent of our Newton iteration in ln α) and the force by

@@ -64,7 +64,7 @@ def test_descriptor_track_has_gaussian_defaults(
     assert t.summit_sigma_s == pytest.approx(1 / math.sqrt(2), rel=1e-15)
     assert t.dx is None and t.height_statistics is None and t.despiked is None
     u = rt.Track(D, xi_perp, xi_par, summit_scale=s, summit_shift=z0)
-    # σ_s = s σ/ξ⊥ (MODEL.md §3 [reading]).
+    # σ_s = s σ/ξ⊥ (docs/model.md §3 [reading]).
     assert u.summit_sigma_s == pytest.approx(s * (xi_perp / math.sqrt(2)) / xi_perp, rel=1e-14)
     assert u.summit_shift == z0
 

@@ -158,7 +158,7 @@ class MasterCurveKernel:
     def scale(self) -> tuple[float, float]: ...
     def omega_range(self) -> tuple[float, float] | None: ...
 
-# contact and friction (rubbertrac_core::contact, ::friction); MODEL.md §2–4
+# contact and friction (rubbertrac_core::contact, ::friction); docs/model.md §2–4
 class HeightDistributionKernel:
     @staticmethod
     def gaussian() -> HeightDistributionKernel: ...
@@ -179,7 +179,7 @@ def gw(
     n: float, t: NDArray[np.float64], distribution: HeightDistributionKernel
 ) -> NDArray[np.float64]: ...
 
-# (name, value) of every reading of MODEL.md (rubbertrac_core::readings)
+# (name, value) of every reading of docs/model.md (rubbertrac_core::readings)
 def readings() -> list[tuple[str, float]]: ...
 
 # (name, default) of every named reading (rubbertrac_core::readings::named)
@@ -301,7 +301,7 @@ def shift_isotherms(
     list[int],
 ]: ...
 
-# tire: the brush model (rubbertrac_core::tire; MODEL.md §5–6, Sect. 4)
+# tire: the brush model (rubbertrac_core::tire; docs/model.md §5–6, Sect. 4)
 class BrushTireKernel:
     def __new__(
         cls,

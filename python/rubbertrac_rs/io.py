@@ -14,7 +14,7 @@ Formats (detected from the file's first bytes, then its name; ``format=`` forces
 - gzip-compressed versions of the above (``.csv.gz``, ...).
 
 Conventions: a profile is a 1-D array of heights at uniform spacing ``dx`` along the sliding
-direction; a scan is a 2-D array whose rows are profiles (MODEL.md §1). NaN marks a dropout or
+direction; a scan is a 2-D array whose rows are profiles (docs/model.md §1). NaN marks a dropout or
 an invalid point, never a number. ``dx`` and ``dy`` given as arguments are always metres;
 ``length_unit`` names the unit of the lengths *stored in the file*.
 

@@ -1,4 +1,4 @@
-"""Greenwood–Williamson functions F_n(t) (Eq. 14) of height distributions (MODEL.md §2)."""
+"""Greenwood–Williamson functions F_n(t) (Eq. 14) of height distributions (docs/model.md §2)."""
 
 from __future__ import annotations
 
@@ -18,12 +18,12 @@ __all__ = ["HeightDistribution", "gw"]
 
 
 class HeightDistribution:
-    r"""A height distribution φ for the Greenwood–Williamson functions (MODEL.md §1–2).
+    r"""A height distribution φ for the Greenwood–Williamson functions (docs/model.md §1–2).
 
     Heights are in units of the rms height σ (the normalised gap is t = d/σ). Build one with
     :meth:`gaussian`, :meth:`empirical` (samples), :meth:`histogram` (bin edges and counts) or
     :meth:`from_track`; :meth:`affine` gives the density φ((z − shift)/scale)/scale, the
-    summit distribution φ_s of MODEL.md §1 (:meth:`from_track` with ``summits=True``).
+    summit distribution φ_s of docs/model.md §1 (:meth:`from_track` with ``summits=True``).
     Calling ``HeightDistribution()`` directly raises ``TypeError``.
 
     Attributes
@@ -73,7 +73,7 @@ class HeightDistribution:
             Heights (any shape, flattened), finite (NaN refused: drop dropouts first).
         normalize : bool
             Centre the samples and divide them by their rms (population, ddof = 0), so that φ
-            has zero mean and unit variance as MODEL.md §2 requires (default). False: take
+            has zero mean and unit variance as docs/model.md §2 requires (default). False: take
             them as given, already in units of σ.
 
         Raises
@@ -120,7 +120,7 @@ class HeightDistribution:
         """φ of a :class:`~rubbertrac_rs.Track` in units of its σ, or its summit distribution.
 
         ``summits=False``: the track's normalised height samples (empirical), or the Gaussian
-        for a track without samples. ``summits=True``: the affine image φ_s of MODEL.md §1
+        for a track without samples. ``summits=True``: the affine image φ_s of docs/model.md §1
         **[reading]**, ``affine(s, z_0/σ)`` of φ; in its own normalisation ((z − z_0)/(sσ))
         it is φ again, so Eq. 13's F^s_{3/2}(t_s) is F_{3/2} of φ at t_s.
         """
@@ -163,7 +163,8 @@ class HeightDistribution:
 def gw(n: float, t: ArrayLike, distribution: HeightDistribution) -> Any:
     r"""Greenwood–Williamson function F_n(t) = ∫_t^∞ (z − t)^n φ(z) dz (Eq. 14).
 
-    Exact evaluators per shape (MODEL.md §2; details in ``rust/rubbertrac-core/src/contact/gw.rs``):
+    Exact evaluators per shape (docs/model.md §2; details in
+    ``rust/rubbertrac-core/src/contact/gw.rs``):
 
     * Gaussian: F_0 = ½ erfc(t/√2) and F_1 = φ(t) − t F_0 (t ≤ 1) in closed form; far below
       the heights (t < −30) the moment series u^n Σ C(n, 2j)(2j − 1)!! u^(−2j), u = −t (the

@@ -1,4 +1,5 @@
-"""Friction of a compound on a track (MODEL.md §4–5): μ_hys, μ_adh, μ_k and tread deformation."""
+"""Friction of a compound on a track (docs/model.md §4–5, §8): μ_hys, μ_adh, μ_k, tread
+deformation and frictional heating."""
 
 from rubbertrac_rs.friction._calibrate import (
     Calibration,

@@ -1,4 +1,4 @@
-"""Calibration of the friction model's constants b and τ_s to measured μ(v) (MODEL.md §3–4)."""
+"""Calibration of the friction model's constants b and τ_s to measured μ(v) (docs/model.md §3–4)."""
 
 from __future__ import annotations
 

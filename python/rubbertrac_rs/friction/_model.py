@@ -136,7 +136,7 @@ class FrictionResult:
 
 @dataclass(frozen=True, eq=False)
 class LoadExponent:
-    """μ_k(σ0) ≈ μ_0 (σ0/p_m)^(−n) fitted over a pressure range (MODEL.md §4, Sect. 4).
+    """μ_k(σ0) ≈ μ_0 (σ0/p_m)^(−n) fitted over a pressure range (docs/model.md §4, Sect. 4).
 
     Attributes
     ----------
@@ -462,7 +462,7 @@ class FrictionModel:
         *,
         reference_pressure: float | None = None,
     ) -> LoadExponent:
-        """Fit μ_k(σ0) = μ_0 (σ0/p_m)^(−n) over ``pressures`` (MODEL.md §4, for Sect. 4).
+        """Fit μ_k(σ0) = μ_0 (σ0/p_m)^(−n) over ``pressures`` (docs/model.md §4, for Sect. 4).
 
         A least-squares line of ln μ_k over ln(σ0/p_m) at one velocity and temperature.
 

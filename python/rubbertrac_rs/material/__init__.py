@@ -1,4 +1,4 @@
-"""Viscoelastic master curves and shift factors (MODEL.md §7): G′, G″, |G*|, tan δ, J″;
+"""Viscoelastic master curves and shift factors (docs/model.md §7): G′, G″, |G*|, tan δ, J″;
 the Payne effect (Kraus) and a built-in representative compound."""
 
 from rubbertrac_rs.material._compound import representative_compound, representative_payne

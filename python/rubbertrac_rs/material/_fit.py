@@ -1,4 +1,4 @@
-"""Fitted master curves (MODEL.md §7): a Prony series fitted by NNLS, raw isotherms shifted.
+"""Fitted master curves (docs/model.md §7): a Prony series fitted by NNLS, raw isotherms shifted.
 
 The numerics run in Rust (``rubbertrac_core::material::{fit, isotherms}``); this module
 validates, converts units, and builds the results. :meth:`MasterCurve.fit_prony` and

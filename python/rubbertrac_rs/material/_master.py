@@ -1,4 +1,4 @@
-"""Viscoelastic master curves G′(ω, T), G″(ω, T) of a rubber compound (MODEL.md §7).
+"""Viscoelastic master curves G′(ω, T), G″(ω, T) of a rubber compound (docs/model.md §7).
 
 A master curve is known at a reference temperature T_ref (°C) over the angular frequency ω
 (rad/s); a shift function a_T(T) carries it to other temperatures by time–temperature
@@ -118,7 +118,7 @@ def _flat(a: NDArray[np.float64], shape: tuple[int, ...]) -> NDArray[np.float64]
 
 
 class MasterCurve:
-    """A viscoelastic master curve G*(ω, T) = G*(ω a_T(T), T_ref) in shear (MODEL.md §7).
+    """A viscoelastic master curve G*(ω, T) = G*(ω a_T(T), T_ref) in shear (docs/model.md §7).
 
     Build it with :meth:`from_table` (measured G′, G″, interpolated in log–log) or
     :meth:`from_prony` (generalised Maxwell model), and evaluate it with :meth:`storage`,
@@ -282,7 +282,7 @@ class MasterCurve:
         ``payne.loss_factor(amplitude)`` (the model's amplitude dependence relative to its
         ``reference_amplitude``, taken as independent of frequency and temperature), inside
         the Rust kernel, so that everything built on the curve (friction, tread deformation)
-        sees the corrected moduli. MODEL.md §3: G″ in Eq. 11 is to be taken at the excitation
+        sees the corrected moduli. docs/model.md §3: G″ in Eq. 11 is to be taken at the excitation
         amplitude. Applying it again replaces the earlier correction.
 
         Parameters
@@ -547,7 +547,7 @@ class MasterCurve:
         merge_decades: float | None = None,
     ) -> MasterCurve:
         """A master curve from raw isotherms (a temperature–frequency sweep), shifted by
-        time–temperature superposition: G*(ω, T) = b_T G*(ω a_T, T_ref) (MODEL.md §7).
+        time–temperature superposition: G*(ω, T) = b_T G*(ω a_T, T_ref) (docs/model.md §7).
 
         Method (in Rust; ``rubbertrac_core::material::isotherms``):
 

@@ -2,7 +2,7 @@
 
 A linear master curve is measured at one small strain amplitude γ_ref. In filled rubber G′
 falls and G″ passes through a maximum as the amplitude grows (the filler network breaks and
-reforms). MODEL.md §3 notes that G″ in Eq. 11 must be taken at the excitation amplitude; the
+reforms). docs/model.md §3 notes that G″ in Eq. 11 must be taken at the excitation amplitude; the
 Kraus model (Kraus 1984; the form of Ulmer 1996) gives the correction as factors on G′ and G″,
 taken here as independent of frequency and temperature:
 

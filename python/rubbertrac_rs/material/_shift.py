@@ -1,4 +1,4 @@
-"""Time–temperature shift factors a_T(T) (MODEL.md §7): G*(ω, T) = G*(ω a_T(T), T_ref).
+"""Time–temperature shift factors a_T(T) (docs/model.md §7): G*(ω, T) = G*(ω a_T(T), T_ref).
 
 Temperatures are in °C; temperature differences (C₂) in K. Every shift function has
 ``log_at(T)`` (log10 a_T, vectorised over arrays, evaluated in Rust) and
@@ -138,7 +138,7 @@ class _ShiftBase:
 
 @dataclass(frozen=True)
 class WLF(_ShiftBase):
-    r"""The Williams–Landel–Ferry shift function (MODEL.md §7).
+    r"""The Williams–Landel–Ferry shift function (docs/model.md §7).
 
     .. math:: \log_{10} a_T = -\frac{C_1 (T - T_\mathrm{ref})}{C_2 + T - T_\mathrm{ref}}
 
@@ -237,7 +237,7 @@ class WLF(_ShiftBase):
 
 @dataclass(frozen=True)
 class Arrhenius(_ShiftBase):
-    r"""The Arrhenius shift function (MODEL.md §7), usually above T_g + 100 K.
+    r"""The Arrhenius shift function (docs/model.md §7), usually above T_g + 100 K.
 
     .. math::
 
@@ -309,7 +309,7 @@ class Arrhenius(_ShiftBase):
 
 
 class ShiftTable(_ShiftBase):
-    """Tabulated shift factors log10 a_T(T), interpolated by monotone PCHIP (MODEL.md §7).
+    """Tabulated shift factors log10 a_T(T), interpolated by monotone PCHIP (docs/model.md §7).
 
     Between the nodes the Fritsch–Carlson interpolant (SciPy's ``PchipInterpolator``) cannot
     overshoot: it is monotone wherever the tabulated log10 a_T is. Outside the table's

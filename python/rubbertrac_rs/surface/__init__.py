@@ -1,4 +1,4 @@
-"""Road-surface statistics (MODEL.md §1): C_z, PSD, self-affine descriptors, distributions."""
+"""Road-surface statistics (docs/model.md §1): C_z, PSD, self-affine descriptors, distributions."""
 
 from rubbertrac_rs.surface._distribution import (
     HeightStatistics,

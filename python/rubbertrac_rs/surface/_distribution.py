@@ -1,4 +1,4 @@
-"""Height distribution φ(z) and summit distribution φ_s(z) of a road track (MODEL.md §1)."""
+"""Height distribution φ(z) and summit distribution φ_s(z) of a road track (docs/model.md §1)."""
 
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ class HeightStatistics:
 
     Heights are measured from the mean plane (the mean of all finite heights). ``density`` is
     the histogram estimate of φ in 1/m over ``edges`` in metres; the same φ normalised to unit
-    variance (as the Greenwood–Williamson functions of MODEL.md §2 use it) is
+    variance (as the Greenwood–Williamson functions of docs/model.md §2 use it) is
     ``density * sigma`` over ``edges / sigma``, and its samples are :attr:`samples`.
 
     Attributes
@@ -47,7 +47,7 @@ class HeightStatistics:
         Finite heights outside an explicit ``range`` (not counted in the density).
     samples : ndarray of float64, shape (count,)
         The finite heights, mean removed and divided by σ: samples of φ with zero mean and unit
-        variance, in the order of the input (row after row), as an empirical φ for MODEL.md §2.
+        variance, in the order of the input (row after row), as an empirical φ for docs/model.md §2.
     """
 
     count: int
@@ -83,7 +83,7 @@ def height_distribution(
 ) -> HeightStatistics:
     r"""Height distribution φ(z) of a profile or scan: σ, skewness, kurtosis and density.
 
-    MODEL.md §1, *Height distribution*: the statistics of the mean-removed finite heights
+    docs/model.md §1, *Height distribution*: the statistics of the mean-removed finite heights
     (NaN marks a dropout and is left out; the rows of a scan are pooled), with
     :math:`m_k = \frac{1}{N}\sum_i (z_i - \bar z)^k`,
 
@@ -169,7 +169,7 @@ def _range_pair(value: Any) -> tuple[float, float]:
 
 @dataclass(frozen=True, eq=False)
 class Summits:
-    """Summits on the largest roughness scale and the affine map φ → φ_s (MODEL.md §1).
+    """Summits on the largest roughness scale and the affine map φ → φ_s (docs/model.md §1).
 
     Attributes
     ----------
@@ -211,7 +211,7 @@ class Summits:
 
     @property
     def sigma_s(self) -> float:
-        """rms of the summit heights, s σ (metres); MODEL.md §3's σ_s is this divided by ξ⊥."""
+        """rms of the summit heights, s σ (metres); docs/model.md §3's σ_s is this divided by ξ⊥."""
         return self.scale * self.sigma
 
     def __repr__(self) -> str:
@@ -224,7 +224,7 @@ class Summits:
 def summits(z: ArrayLike, dx: float, window: float) -> Summits:
     r"""Summits: maxima of z over consecutive windows, and the affine parameters s, z_0.
 
-    MODEL.md §1, *Summit distribution* **[reading]**: the summits are the maxima of z over
+    docs/model.md §1, *Summit distribution* **[reading]**: the summits are the maxima of z over
     consecutive, non-overlapping windows of length ``window`` (ξ∥ in the model) along each row;
     the summit distribution is the affine image of φ,
 

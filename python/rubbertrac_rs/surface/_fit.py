@@ -26,7 +26,7 @@ def _hdc_model(model: Any) -> str:
 
 @dataclass(frozen=True)
 class SelfAffine:
-    r"""The self-affine descriptors of a track: D, ξ⊥, ξ∥ (MODEL.md §1, Eqs. 8–9).
+    r"""The self-affine descriptors of a track: D, ξ⊥, ξ∥ (docs/model.md §1, Eqs. 8–9).
 
     A result of :func:`fit_self_affine` (``method="hdc"``) or :func:`fit_self_affine_psd`
     (``method="psd"``), or known descriptors from :meth:`from_descriptors` (zero errors,
@@ -275,7 +275,7 @@ def fit_self_affine(
     many large lags of an all-lag C_z do not dominate, and weighted uniformly in log space.
 
     **Default lag range.** From 3·dx (the first lags carry the sensor noise and the scanner's
-    filtering) to L/10 (MODEL.md: C_z at larger lags rests on few independent pairs), where
+    filtering) to L/10 (docs/model.md: C_z at larger lags rests on few independent pairs), where
     L = (n − 1)·dx is the length of one profile (a row of a scan), recovered from the pair
     counts (N_k ∝ n − k; exact without dropouts, unchanged by a uniform dropout rate).
 
@@ -334,11 +334,11 @@ def fit_self_affine(
     (a PSD whose C_z has Eq. 8's two asymptotes exactly) and ξ∥ = 100 dx the fit returned
     ξ⊥ within 1 %, but D too large by 0.04 (D = 2.5) to 0.14 (D = 2.1) and ξ∥ too large by
     30–130 %; on ``model="eq9"`` tracks D too large by 0.07–0.24, ξ⊥ × 1.4–1.7 and ξ∥ about
-    3.4× too small (MODEL.md §1). :func:`fit_self_affine_psd` is the unbiased cross-check on
+    3.4× too small (docs/model.md §1). :func:`fit_self_affine_psd` is the unbiased cross-check on
     Eq. 9-shaped spectra.
 
     *Which model* **[reading]**. The friction model consumes Eq. 9 with its topothesy
-    k = (3 − D) ξ⊥² ξ∥ (MODEL.md §1: "use Eq. 9 with its k inside Eq. 11"), and Eqs. 8 and 9
+    k = (3 − D) ξ⊥² ξ∥ (docs/model.md §1: "use Eq. 9 with its k inside Eq. 11"), and Eqs. 8 and 9
     disagree on the small-λ prefactor and on the plateau, so descriptors meant for Eq. 11
     should come from ``model="eq9"``: it fits the C_z that Eq. 9's spectrum implies, with the
     same D, ξ⊥, ξ∥. ``model="eq8"`` stays the default (the paper fits Eq. 8 to C_z) and is

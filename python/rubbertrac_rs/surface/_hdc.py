@@ -62,7 +62,7 @@ def height_difference_correlation(
     over the :math:`N_k` pairs whose two heights are finite. NaN marks a dropout and removes
     only the pairs it belongs to. For a 2-D scan the rows are profiles along the sliding
     direction, and the sums and pair counts of all rows are pooled before the division
-    (MODEL.md §1), so ``count`` is the total number of pairs.
+    (docs/model.md §1), so ``count`` is the total number of pairs.
 
     All lags are computed exactly (to rounding) in O(N log N) by zero-padded FFT correlations
     (padded to a 7-smooth length); a few requested lags are summed directly when that is cheaper.

@@ -1,4 +1,4 @@
-"""Preprocessing of measured road profiles: detrending and spike removal (MODEL.md §1)."""
+"""Preprocessing of measured road profiles: detrending and spike removal (docs/model.md §1)."""
 
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ def detrend(
     ``kind="plane"`` subtracts one least-squares plane a + b·u + c·v from a whole 2-D scan
     instead (u along the rows, v across them).
 
-    The trend is a preprocessing step, not physics: MODEL.md §1's statistics assume heights
+    The trend is a preprocessing step, not physics: docs/model.md §1's statistics assume heights
     about a mean plane; a tilt or curvature of the scan would inflate σ and C_z at large lags.
 
     Parameters

@@ -1,4 +1,4 @@
-"""One-sided power spectral density S(f) of profiles and scans (MODEL.md §1, Eq. 9)."""
+"""One-sided power spectral density S(f) of profiles and scans (docs/model.md §1, Eq. 9)."""
 
 from __future__ import annotations
 

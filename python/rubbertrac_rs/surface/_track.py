@@ -69,7 +69,7 @@ class Track:
         see ``model``). Default None: a Gaussian φ.
     summit_scale : float
         s of the summit distribution φ_s(z) = φ((z − z_0)/s)/s, finite and > 0. Without a
-        profile MODEL.md §1 makes s and z_0 inputs: the defaults s = 1, z_0 = 0 put the
+        profile docs/model.md §1 makes s and z_0 inputs: the defaults s = 1, z_0 = 0 put the
         summits on the height distribution itself (measured tracks give s ≈ 0.7–0.9 and
         z_0 ≈ 0.5 σ); pass measured values where you have them.
     summit_shift : float
@@ -110,7 +110,7 @@ class Track:
     summit_shift : float
         z_0 (m above the mean plane).
     summit_sigma_s : float
-        σ_s = s σ/ξ⊥ (dimensionless), the summit rms height over ξ⊥ (MODEL.md §3 [reading]).
+        σ_s = s σ/ξ⊥ (dimensionless), the summit rms height over ξ⊥ (docs/model.md §3 [reading]).
     dx : float or None
         Sampling step of the scan (m), or None.
     height_statistics : HeightStatistics or None
@@ -246,7 +246,7 @@ class Track:
     ) -> Track:
         r"""A track measured from a laser scan: descriptors, φ and the summit parameters.
 
-        The pipeline (MODEL.md §1):
+        The pipeline (docs/model.md §1):
 
         1. ``detrend`` (default: a line per row) — so that a tilt does not inflate the
            robust scale of the spike filter;

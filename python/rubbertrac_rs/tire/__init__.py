@@ -1,4 +1,4 @@
-"""The non-Amontons brush model of tire traction (MODEL.md §5–6, Sect. 4 of the paper).
+"""The non-Amontons brush model of tire traction (docs/model.md §5–6, Sect. 4 of the paper).
 
 :class:`BrushTire` — μ–slip curves for μ_k = μ_0 (p/p_m)^(−n) (Eqs. 18–40);
 :class:`GeneralBrushTire` — any local law μ(p) or μ(p, v_s) integrated over the patch;

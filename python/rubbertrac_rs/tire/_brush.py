@@ -1,4 +1,4 @@
-"""The non-Amontons brush model of a tire's longitudinal μ–slip curve (MODEL.md §6, Sect. 4).
+"""The non-Amontons brush model of a tire's longitudinal μ–slip curve (docs/model.md §6, Sect. 4).
 
 A tire of load F_z, contact length l, width w and tread stiffness k_x (per unit area) presses
 on the road with the parabolic pressure p(x) = 4 p_m x(1 − x), x = ξ/l (Eq. 18). Braking at
@@ -123,7 +123,7 @@ class BrushTire:
 
     Notes
     -----
-    Reading of the breakaway condition (MODEL.md §6): an element sticks while
+    Reading of the breakaway condition (docs/model.md §6): an element sticks while
     k_x S_a ξ < μ_s (p/p_m)^(−n) p, i.e. the static limit has the kinetic law's pressure
     dependence; with α_a = a/l and r_a = S_a/S*_aC this is ¼[4α_a(1 − α_a)]^(1−n) = r_a α_a
     (Eq. 28 as consistent with Eqs. 30–34). It is solved in closed form for n = 0 (Eq. 30) and

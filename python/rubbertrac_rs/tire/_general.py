@@ -1,6 +1,6 @@
 """The brush model with any local friction law μ(p) or μ(p, v_s), integrated over the patch.
 
-MODEL.md §6, "beyond the paper": instead of the power law μ_0 (p/p_m)^(−n), the kinetic
+docs/model.md §6, "beyond the paper": instead of the power law μ_0 (p/p_m)^(−n), the kinetic
 coefficient of the sliding zone is any positive law of the pressure — a table, a callable,
 or the full friction model of a later module as a vectorised callable of pressure and
 sliding velocity with v_s = S v_x (μ–slip curves that depend on vehicle speed, Fig. 2).
@@ -127,7 +127,7 @@ def _checked_values(name: str, values: Any, shape: tuple[int, ...], where: str) 
 
 
 class GeneralBrushTire:
-    """A brush tire whose local kinetic friction is any law μ(p) or μ(p, v_s) (MODEL.md §6).
+    """A brush tire whose local kinetic friction is any law μ(p) or μ(p, v_s) (docs/model.md §6).
 
     The geometry, stiffness, pressure distribution and slip are those of :class:`BrushTire`
     (Eqs. 18–20, 24–26); the sliding stress is μ(p) p and the static limit μ_st(p) p with
@@ -151,7 +151,7 @@ class GeneralBrushTire:
           array of that shape (or broadcastable to it) of finite values > 0. It is called in
           Python, vectorised, once for the whole grid (a velocity-dependent law: once per
           ``SLIPS_PER_CALL`` slips), never from the parallel Rust kernel. This is the
-          interface for a friction model such as μ_k(σ0, v) of MODEL.md §4: pass
+          interface for a friction model such as μ_k(σ0, v) of docs/model.md §4: pass
           ``lambda p, v: model(p, v).mu`` with the temperature fixed inside.
     mu_s : float
         Static coefficient at p = p_m, > 0.

@@ -14,7 +14,7 @@
 //! * [`contact`] — Greenwood–Williamson functions (Eq. 14), load → gap (Eq. 13), λ_min (Eq. 15),
 //!   real contact area (Eq. 17), penetration (Eq. 12).
 //! * [`friction`] — μ_hys (Eq. 11), μ_adh (Eq. 16), μ_k (Eq. 10) over friction maps.
-//! * [`readings`] — every reading MODEL.md chose for an ambiguity of the paper, in one place.
+//! * [`readings`] — every reading docs/model.md chose for an ambiguity of the paper, in one place.
 //! * [`material`] — viscoelastic master curves and shift functions.
 //! * [`tire`] — the non-Amontons brush model: μ–slip curves (Sect. 4, Eqs. 18–42) and slip
 //!   kinematics (Eq. 1).

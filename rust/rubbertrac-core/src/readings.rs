@@ -2,7 +2,7 @@
 //! **[reading]**).
 //!
 //! The extracted text of Heinrich & Klüppel (2008) lost its Greek letters and two of its
-//! normalisations; MODEL.md fixes one reading for each ambiguity. Every kernel of
+//! normalisations; docs/model.md fixes one reading for each ambiguity. Every kernel of
 //! [`crate::contact`] and [`crate::friction`] takes its constants from here, so a reading can be
 //! changed (and its effect traced) in one line. The Python layer shows the same values as
 //! `rubbertrac_rs.READINGS`.
@@ -234,7 +234,7 @@ pub fn sigma_s(summit_scale: f64, sigma: f64, xi_perp: f64) -> f64 {
 }
 
 /// The normalised gap t = d/σ of the height distribution from the summit gap t_s of φ_s in its
-/// own normalisation **[reading: φ_s is the affine image of φ, MODEL.md §1]**:
+/// own normalisation **[reading: φ_s is the affine image of φ, docs/model.md §1]**:
 /// t = s t_s + z_0/σ.
 #[inline]
 pub fn gap_from_summit_gap(summit_gap: f64, summit_scale: f64, summit_shift: f64, sigma: f64) -> f64 {

@@ -23,7 +23,7 @@ pub const PSD_DEFAULT_MAX_BRIDGED_FRACTION: f64 = 0.1;
 /// when σ ≤ this × max |z| (rounding of the mean leaves σ ~ 1e-16 · |z| on exactly equal heights).
 pub const CONSTANT_PROFILE_RTOL: f64 = 1e-12;
 
-/// A summit window (MODEL.md §1, [`crate::surface::summits`]) yields a summit only when at least
+/// A summit window (docs/model.md §1, [`crate::surface::summits`]) yields a summit only when at least
 /// this fraction of its samples is finite; sparser windows (mostly dropout) are skipped.
 pub const SUMMIT_MIN_FINITE_FRACTION: f64 = 0.5;
 
@@ -65,7 +65,7 @@ pub const FIT_BREAK_MAX_ITER: usize = 200;
 pub const FIT_HDC_FIRST_LAG_SAMPLES: f64 = 3.0;
 
 /// Last lag of the default range of the Eq. 8 fit, as a fraction of the profile length L
-/// (MODEL.md §1: C_z at lags > L/10 rests on few independent pairs).
+/// (docs/model.md §1: C_z at lags > L/10 rests on few independent pairs).
 pub const FIT_HDC_MAX_LAG_FRACTION: f64 = 0.1;
 
 /// Density of the log-spaced points the self-affine fits use: an all-lag C_z is thinned to the

@@ -1,4 +1,4 @@
-//! Binding of `rubbertrac_core::material`: shift functions and master curves (MODEL.md §7).
+//! Binding of `rubbertrac_core::material`: shift functions and master curves (docs/model.md §7).
 //!
 //! Two frozen classes hold the validated core objects, so that a curve's PCHIP slopes are
 //! computed once and every evaluation goes straight to the parallel kernel with the GIL released.

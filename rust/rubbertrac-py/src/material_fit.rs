@@ -1,5 +1,5 @@
 //! Binding of `rubbertrac_core::material::{fit, isotherms}`: NNLS, Prony fits, shift-law fits
-//! and the shifting of raw isotherms (MODEL.md §7).
+//! and the shifting of raw isotherms (docs/model.md §7).
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;

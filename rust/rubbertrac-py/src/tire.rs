@@ -1,4 +1,4 @@
-//! Binding of `rubbertrac_core::tire`: the brush model (MODEL.md §5–6, Sect. 4 of the paper).
+//! Binding of `rubbertrac_core::tire`: the brush model (docs/model.md §5–6, Sect. 4 of the paper).
 //!
 //! A frozen class holds a validated [`BrushTire`] (its beta-function expansion built once);
 //! the published curves, the tabulated-law curve and the slip kinematics are functions. Every

@@ -32,7 +32,7 @@
 //!
 //! A [`HeightDistribution`] is a shape under an affine map Z ↦ a Z + b, whose GW functions are
 //! F_n(t) = a^n F_n^shape((t − b)/a): the summit distribution φ_s(z) = φ((z − z_0)/s)/s of
-//! MODEL.md §1 is `affine(s, z_0/σ)` of φ in units of σ.
+//! docs/model.md §1 is `affine(s, z_0/σ)` of φ in units of σ.
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 use std::sync::{Arc, OnceLock};
@@ -99,7 +99,7 @@ impl HeightDistribution {
     }
 
     /// The distribution of `scale` Z + `shift` (scale finite and > 0, shift finite): its density
-    /// is φ((z − shift)/scale)/scale, the affine image of MODEL.md §1.
+    /// is φ((z − shift)/scale)/scale, the affine image of docs/model.md §1.
     pub fn affine(&self, scale: f64, shift: f64) -> Result<Self> {
         if !(scale.is_finite() && scale > 0.0) {
             return Err(Error::parameter("scale", scale, "finite and > 0"));

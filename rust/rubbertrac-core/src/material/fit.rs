@@ -1,4 +1,4 @@
-//! Fits of the master-curve models (MODEL.md §7): non-negative least squares, the Prony series
+//! Fits of the master-curve models (docs/model.md §7): non-negative least squares, the Prony series
 //! fitted to G′ and G″, and the WLF and Arrhenius laws fitted to shift factors.
 //!
 //! * [`nnls`]: C. L. Lawson & R. J. Hanson, *Solving Least Squares Problems*, Prentice-Hall

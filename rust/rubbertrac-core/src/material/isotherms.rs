@@ -1,4 +1,4 @@
-//! Raw isotherms shifted into a master curve by time–temperature superposition (MODEL.md §7).
+//! Raw isotherms shifted into a master curve by time–temperature superposition (docs/model.md §7).
 //!
 //! A temperature–frequency sweep gives G′, G″ over a few decades of ω at each of several
 //! temperatures. With G*(ω, T) = b_T G*(ω a_T, T_ref), each isotherm is a piece of the master

@@ -1,4 +1,4 @@
-//! Viscoelastic master curves of a rubber compound (MODEL.md §7, Sect. 2 of the paper).
+//! Viscoelastic master curves of a rubber compound (docs/model.md §7, Sect. 2 of the paper).
 //!
 //! A master curve gives the shear moduli G′(ω), G″(ω) (Pa) at a reference temperature T_ref
 //! (°C) over the angular frequency ω (rad/s); a shift function a_T(T) ([`shift`]) carries it to

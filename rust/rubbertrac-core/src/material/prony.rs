@@ -1,4 +1,4 @@
-//! Prony series (generalised Maxwell model, shear) at the reference temperature (MODEL.md §7).
+//! Prony series (generalised Maxwell model, shear) at the reference temperature (docs/model.md §7).
 //!
 //! G(t) = G∞ + Σ g_i e^(−t/τ_i), and its Fourier transform
 //!

@@ -1,4 +1,4 @@
-//! Time–temperature shift factors a_T(T) (MODEL.md §7): G*(ω, T) = G*(ω a_T(T), T_ref).
+//! Time–temperature shift factors a_T(T) (docs/model.md §7): G*(ω, T) = G*(ω a_T(T), T_ref).
 //!
 //! Temperatures are in °C at the interface; differences are in K, absolute temperatures are
 //! converted to kelvin where the law needs them (Arrhenius).

@@ -1,4 +1,4 @@
-//! Monotone piecewise-cubic (PCHIP) interpolation and the tabulated master curve (MODEL.md §7).
+//! Monotone piecewise-cubic (PCHIP) interpolation and the tabulated master curve (docs/model.md §7).
 //!
 //! [`Pchip`] is the Fritsch–Carlson shape-preserving Hermite interpolant with the node slopes of
 //! F. N. Fritsch & J. Butland, "A method for constructing local monotone piecewise cubic

@@ -1,4 +1,4 @@
-//! Height distribution φ(z) of a profile or scan (MODEL.md §1): moments and histogram density.
+//! Height distribution φ(z) of a profile or scan (docs/model.md §1): moments and histogram density.
 //!
 //! The statistics are those of the finite heights (NaN marks a dropout), pooled over all rows of
 //! a scan. With N finite heights, mean z̄ and central moments m_k = Σ (z_i − z̄)^k / N:

@@ -478,7 +478,7 @@ fn check_ordinate(name: &'static str, y: &[f64]) -> Result<()> {
 
 /// The default lag range of [`fit_hdc`]: λ from [`FIT_HDC_FIRST_LAG_SAMPLES`]·dx (the first
 /// lags are dominated by sensor noise and by the low-pass filtering of scanners) to
-/// [`FIT_HDC_MAX_LAG_FRACTION`]·L (C_z at larger lags rests on few independent pairs, MODEL.md).
+/// [`FIT_HDC_MAX_LAG_FRACTION`]·L (C_z at larger lags rests on few independent pairs, docs/model.md).
 ///
 /// The profile length L = (n − 1)·dx (of one row for a scan) is not stored with a C_z; it is
 /// recovered from the pair counts, N_k ∝ (n − k) (exact without dropouts, and unchanged by a

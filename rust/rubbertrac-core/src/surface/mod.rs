@@ -1,4 +1,4 @@
-//! Statistics of road profiles and scans (MODEL.md §1, Sect. 3 of the paper).
+//! Statistics of road profiles and scans (docs/model.md §1, Sect. 3 of the paper).
 //!
 //! A *profile* is heights `z_i` (metres) at uniform spacing `dx` along the sliding direction;
 //! NaN marks a dropout. A *scan* is a row-major 2-D array whose rows are profiles; statistics of

@@ -1,4 +1,4 @@
-//! Preprocessing of measured profiles: detrending and spike removal (MODEL.md §1).
+//! Preprocessing of measured profiles: detrending and spike removal (docs/model.md §1).
 //!
 //! Both work row by row on the finite heights only: NaN (a dropout) stays NaN and is never
 //! interpolated, and a spike becomes NaN — a new dropout — rather than an invented value.

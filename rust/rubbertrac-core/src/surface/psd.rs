@@ -1,4 +1,4 @@
-//! One-sided power spectral density of profiles, normalised by Parseval (MODEL.md §1, Eq. 9).
+//! One-sided power spectral density of profiles, normalised by Parseval (docs/model.md §1, Eq. 9).
 //!
 //! For a segment of `n` heights with spacing `dx`, window `w` and DFT `X_m`,
 //!

@@ -61,7 +61,7 @@ pub enum SpectrumModel {
     /// k = (3 − D) ξ⊥² ξ∥. Its variance is not ξ⊥²/2: on an infinitely long track the
     /// power-law part contributes k f_min/(β − 1) = ξ⊥²/2 and the plateau adds
     /// k f_min = (3 − D) ξ⊥² (Eqs. 8 and 9 agree on the exponent and the variance of the
-    /// power-law part, not on the small-λ prefactor; MODEL.md §1).
+    /// power-law part, not on the small-λ prefactor; docs/model.md §1).
     Eq9,
 }
 

@@ -1,10 +1,10 @@
-//! The breakaway point and μ(S) of the non-Amontons brush model (Eqs. 18–34, MODEL.md §6).
+//! The breakaway point and μ(S) of the non-Amontons brush model (Eqs. 18–34, docs/model.md §6).
 //!
 //! Along the contact x = ξ/l ∈ [0, 1] the pressure is p = 4 p_m x(1 − x) (Eq. 18). A bristle
 //! sticks from the leading edge while its stress k_x S_a ξ (Eq. 19) is below the static limit
 //! μ_s (p/p_m)^(−n) p, and slides behind the breakaway point a = α_a l under the kinetic stress
 //! μ_0 (p/p_m)^(−n) p (Eqs. 21–23). With r_a = S_a/S*_aC (Eq. 31) the breakaway condition
-//! (Eq. 28 as MODEL.md §6 reads it, consistent with Eqs. 30–34) is
+//! (Eq. 28 as docs/model.md §6 reads it, consistent with Eqs. 30–34) is
 //!
 //! ```text
 //! ¼ [4 α_a (1 − α_a)]^(1−n) = r_a α_a   ⇔   r_a (4 α_a)^n = (1 − α_a)^(1−n).

@@ -1,5 +1,5 @@
 //! The brush model with any tabulated local friction law, integrated over the patch
-//! (MODEL.md §6, "beyond the paper").
+//! (docs/model.md §6, "beyond the paper").
 //!
 //! The local law is given on pressure nodes p_j (Pa) as ln μ_k(p_j) (kinetic, the sliding
 //! stress is μ_k(p) p) and ln μ_st(p_j) (static, the stick limit is μ_st(p) p), either once for

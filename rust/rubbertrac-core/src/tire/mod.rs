@@ -1,4 +1,4 @@
-//! The non-Amontons brush model of a tire's longitudinal force–slip curve (MODEL.md §5–6,
+//! The non-Amontons brush model of a tire's longitudinal force–slip curve (docs/model.md §5–6,
 //! Sect. 4 of the paper).
 //!
 //! A tire of load F_z (N), contact length l (m), width w (m) and tread stiffness k_x per unit

@@ -1,5 +1,5 @@
 //! Binding of `rubbertrac_core::surface::{distribution, summits}`: height moments, histogram
-//! density and summits (MODEL.md §1).
+//! density and summits (docs/model.md §1).
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArrayDyn};
 use pyo3::prelude::*;

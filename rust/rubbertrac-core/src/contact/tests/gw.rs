@@ -4,7 +4,7 @@ use super::*;
 fn gaussian_f32_matches_the_values_of_model_md() {
     for (t, want) in [(0.0, 0.43002), (1.0, 0.075668), (2.0, 0.0066482)] {
         let got = gauss_gw(1.5, t);
-        assert!((got / want - 1.0).abs() < 1e-4, "F_3/2({t}) = {got}, MODEL.md {want}");
+        assert!((got / want - 1.0).abs() < 1e-4, "F_3/2({t}) = {got}, docs/model.md {want}");
     }
     // F_3/2(0) = E|Z|^(3/2)/2 = 2^(3/4) Γ(5/4)/(2√π), Γ(5/4) = 0.906_402_477_055_477
     let exact = 2f64.powf(0.75) * 0.906_402_477_055_477 / (2.0 * PI.sqrt());
