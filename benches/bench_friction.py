@@ -25,6 +25,7 @@ import os
 import platform
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +39,8 @@ TAU = np.logspace(-9, -1, 17)
 G_I = 2e6 * TAU**-0.22 / np.sum(TAU**-0.22) * 17
 SBR = rt.MasterCurve.from_prony(1.2e6, G_I, TAU, t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0))
 COMPOUND = Compound(1.2e6, G_I, TAU, 8.86, 101.6, 20.0)
+# the timing inputs of issue 5 (Eq. 8 descriptors), kept so that times compare over issues
+warnings.simplefilter("ignore", rt.DescriptorWarning)
 
 
 def bench_map(m: int, n_ref: int, repeat: int) -> None:

@@ -1667,6 +1667,7 @@ def test_every_public_function_and_constructor_is_in_the_table() -> None:
         "Calibration",
         "get_num_threads",
         "representative_payne",  # no arguments
+        "DescriptorWarning",
     }
     public = {
         name

@@ -38,9 +38,10 @@ def _compare(model: rt.FrictionModel, p: float, v: float, T: float, tau_s: float
         c_h=math.pi if model.hysteresis_prefactor == "pi" else 1 / (4 * math.pi),
         spectrum_length=model.spectrum_length,
     )
-    if want["contact_area"] >= 1.0 or want["lambda_min"] < 1e-12 * model.track.xi_par:
+    floor = max(1e-12 * model.track.xi_par, rt.READINGS["min_coupling_length"])
+    if want["contact_area"] >= 1.0 or want["lambda_min"] < floor:
         # full contact by Eq. 17 (outside the partial-contact model), or λ_min below the
-        # documented floor 10⁻¹² ξ∥ (D near 2 at MPa pressures): reported unsolved
+        # documented floor, max(10⁻¹² ξ∥, 1 nm) (D near 2 at MPa pressures): unsolved
         assert not bool(got.solved) and math.isnan(float(got.mu))
         return
     assert bool(got.confined) == want["confined"]
@@ -396,3 +397,13 @@ def test_calibrate_recovers_a_velocity_dependent_tau_s_law() -> None:
     np.testing.assert_allclose(cal.model.evaluate(p, v, 20.0).mu, mu, rtol=1e-10)
     with pytest.raises(rt.InvalidDataError, match="tau_s_velocities"):
         rt.calibrate(tr, SBR, p, v, 20.0, mu, tau_s_velocities=[1.0])
+
+
+def test_an_eq8_track_is_warned_about_and_an_eq9_track_is_not() -> None:
+    import warnings
+
+    with pytest.warns(rt.DescriptorWarning, match="Eq. 8"):
+        rt.FrictionModel(rt.Track(2.35, 1.18e-3, 4.2e-3), SBR, tau_s=1e6)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rt.FrictionModel(rt.Track(2.22, 0.78e-3, 14.3e-3, model="eq9"), SBR, tau_s=1e6)

@@ -19,6 +19,7 @@ from rubbertrac_rs._core import (
 )
 from rubbertrac_rs._data import EXAMPLES, example_path
 from rubbertrac_rs._threads import get_num_threads, set_num_threads
+from rubbertrac_rs._warnings import DescriptorWarning
 from rubbertrac_rs.contact import (
     READINGS,
     HeightDistribution,
@@ -119,6 +120,7 @@ __all__ = [
     "MasterCurve",
     "MasterCurveValues",
     "PowerSpectrum",
+    "DescriptorWarning",
     "READINGS",
     "PronyFit",
     "RubbertracError",

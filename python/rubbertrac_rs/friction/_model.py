@@ -4,6 +4,7 @@ Eqs. 10–17)."""
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal
@@ -21,6 +22,7 @@ from rubbertrac_rs._readings import (
     TIRE_PRESSURE_DECADES,
 )
 from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs._warnings import DescriptorWarning
 from rubbertrac_rs.contact._gw import HeightDistribution
 from rubbertrac_rs.friction._thermal import FlashTemperature
 from rubbertrac_rs.material._master import MasterCurve
@@ -255,7 +257,8 @@ class FrictionModel:
     >>> tau = np.logspace(-9, -2, 15)
     >>> g = 3e6 * tau ** -0.25 / np.sum(tau ** -0.25) * 15
     >>> sbr = rt.MasterCurve.from_prony(1e6, g, tau, t_ref=20.0, shift=rt.WLF(8.86, 101.6, 20.0))
-    >>> model = rt.FrictionModel(rt.Track(2.35, 1.18e-3, 4.2e-3), sbr, tau_s=1e6)
+    >>> asphalt = rt.Track(2.22, 0.78e-3, 14.3e-3, model="eq9")  # the blunt asphalt, Eq. 9 set
+    >>> model = rt.FrictionModel(asphalt, sbr, tau_s=1e6)
     >>> r = model.evaluate(3e5, [0.01, 1.0], 20.0)
     >>> bool(np.all(r.mu > 0)), r.mu.shape
     (True, (2,))
@@ -320,6 +323,17 @@ class FrictionModel:
             if tv < 0:
                 raise InvalidParameterError(f"tau_s must be >= 0 (Pa), got {tv}")
             kind, values = "constant", np.array([tv])
+        if tr.descriptor_model == "eq8":
+            warnings.warn(
+                "FrictionModel: the track carries Eq. 8 (corner-fit) descriptors "
+                f"(D = {tr.D:.4g}, ξ⊥ = {tr.xi_perp:.4g} m, ξ∥ = {tr.xi_par:.4g} m); Eqs. 11–17 "
+                "consume the spectrum, which Eq. 8 descriptors overstate (μ_hys several-fold, "
+                "excitation windows ~2 decades narrow). Use Track.from_scan (Eq. 9 by default) "
+                'or Track(..., model="eq9") with spectrum-consistent descriptors '
+                "(docs/model.md §1)",
+                DescriptorWarning,
+                stacklevel=2,
+            )
         dist = HeightDistribution.from_track(tr)
         params = (
             tr.D,
@@ -696,12 +710,13 @@ def _continue_low_pressures(
         j = int(last_bad[i])
         raise InvalidDataError(
             f"the tire cannot be built: the friction model does not hold at p = {p[i, j]:.4g} Pa, "
-            f"v = {v[i, j]:.4g} m/s, T = {temperature} °C (no solution, or a contact confined "
-            f"to the largest scale), and the tire needs μ_k from p_m/10 = {holding:.4g} Pa up "
-            "to p_m. Lower the pressure range the tire needs (a larger load or a smaller "
-            "contact patch raise p_m), use a Gaussian height distribution (Track(..., "
-            "heights=None): an empirical φ ends at its highest sample), or check the "
-            "track's descriptors and the compound's moduli (units)"
+            f"v = {v[i, j]:.4g} m/s, T = {temperature} °C, and the tire needs μ_k from "
+            f"p_m/10 = {holding:.4g} Pa up to p_m. At low pressures the usual cause is an "
+            "empirical φ that ends at its highest sample (use a Gaussian height distribution, "
+            "Track(..., heights=None), or a larger load or smaller patch to raise p_m); at "
+            "high pressures full contact (A_c/A_0 ≥ 1) or λ_min below the 1 nm floor (a track "
+            "with D close to 2; lower the load or check the descriptors). Check the units of "
+            "the track's descriptors (m) and the compound's moduli (Pa)"
         )
     below = np.arange(cols)[None, :] < first[:, None]
     held = mu[np.arange(rows), np.minimum(first, cols - 1)]

@@ -49,7 +49,16 @@ class FlashTemperature:
     **[reading] The one scale** (in ``rubbertrac_rs.READINGS``: ``thermal_contact_length``,
     ``thermal_heat_area``): ℓ_c = ξ∥ by default, the macro-asperity scale of the track (the
     heat of hysteresis is generated in the rubber deformed at that scale), and q spread over
-    the nominal area.
+    the nominal area. ΔT scales as √ℓ_c at tire speeds, so this reading sets the level of the
+    heating: ``contact_length="lambda_min"`` (micrometres instead of centimetres) gives a ΔT
+    about 20× smaller at 30 m/s, and the Eq. 9 ξ∥ of a measured track (the knee of its
+    spectrum) is about 4× its Eq. 8 corner length, i.e. 2× in ΔT. ``heat_area="real"`` needs
+    the spot size (``"lambda_min"`` or a length), not ξ∥.
+
+    **Valid domain.** One contact passage: the rubber enters the contact cold (at T_bulk) and
+    crosses it once in t_c = ℓ_c/v, both surfaces seeing the source move at v. Heat that
+    accumulates over many passages — a locked wheel, whose rubber stays in the patch, or the
+    tread's running temperature — is not modelled: the caller gives T_bulk.
 
     Parameters
     ----------
@@ -114,7 +123,7 @@ class FlashTemperature:
     >>> bool(abs(dt / high_pe - 1) < 1e-3), round(float(dt), 2)
     (True, 8.81)
     >>> sbr = rt.representative_compound()
-    >>> track = rt.Track(2.35, 1.18e-3, 4.2e-3)
+    >>> track = rt.Track(2.22, 0.78e-3, 14.3e-3, model="eq9")
     >>> hot = rt.FrictionModel(track, sbr, tau_s=1e6, thermal=th).evaluate(3e5, 1.0, 20.0)
     >>> bool(hot.contact_temperature > 20.0), bool(hot.temperature_rise > 0)
     (True, True)
@@ -171,6 +180,14 @@ class FlashTemperature:
             stored = length
         if not (isinstance(heat_area, str) and heat_area in _HEAT_AREAS):
             raise InvalidParameterError(f"heat_area must be 'nominal' or 'real', got {heat_area!r}")
+        if heat_area == "real" and contact_length == "xi_par":
+            # the real contact is made of spots far smaller than ξ∥: its flux q/(A_c/A_0) held
+            # for the time ξ∥/v of a macro-asperity overstates ΔT by orders of magnitude
+            raise InvalidParameterError(
+                "heat_area='real' needs the size of the real contact spots as contact_length "
+                "('lambda_min' or a length in metres), got contact_length='xi_par' (the "
+                "macro-asperity scale, which goes with heat_area='nominal')"
+            )
         values = {
             "rubber_conductivity": _number("rubber_conductivity", rubber_conductivity),
             "rubber_heat_capacity": _number("rubber_heat_capacity", rubber_heat_capacity),

@@ -28,6 +28,12 @@ pub const EQ15_PREFACTOR: f64 = 0.09;
 /// This is the 808.
 pub const EQ17_DENOMINATOR: f64 = 808.0;
 
+/// The smallest minimum coupling length λ_min (m) the chain accepts **[reading]**: 1 nm, a few
+/// monomer lengths (the Kuhn length of SBR is about 1 nm), below which a continuum modulus
+/// |G*(ω)| has no meaning. A root of Eq. 15 below it (tracks with D near 2 at high pressure,
+/// where (λ_min/ξ∥)^(3D−6) varies slowly) is reported unsolved, never as a number.
+pub const MIN_COUPLING_LENGTH: f64 = 1e-9;
+
 /// Eq. 12: <δ> = b σ F_1(t); the default b (a calibration constant: Eq. 12 is a proportionality).
 pub const DEFAULT_PENETRATION_FACTOR: f64 = 1.0;
 
@@ -258,6 +264,7 @@ pub fn table() -> Vec<(&'static str, f64)> {
         ("eq15_prefactor", EQ15_PREFACTOR),
         ("eq17_denominator", EQ17_DENOMINATOR),
         ("default_penetration_factor", DEFAULT_PENETRATION_FACTOR),
+        ("min_coupling_length", MIN_COUPLING_LENGTH),
         ("hysteresis_prefactor_pi", HysteresisPrefactor::Pi.value()),
         ("hysteresis_prefactor_printed", HysteresisPrefactor::Printed.value()),
     ]

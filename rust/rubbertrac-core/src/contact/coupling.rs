@@ -12,7 +12,8 @@
 //!   largest scale (λ_min = ξ∥, an empty excitation window: flagged). Otherwise h is
 //!   increasing wherever |G*| increases with ω (dh/dx = 3D − 6 + d ln|G*|/d ln ω), so the root
 //!   lies in [ln(C Q)/(3D − 6), 0] and is unique; if |G*| falls somewhere the bracket is widened
-//!   downwards in half decades to λ_floor = [`CONTACT_LAMBDA_FLOOR_RATIO`] ξ∥ (the first sign
+//!   downwards in half decades to λ_floor = max([`CONTACT_LAMBDA_FLOOR_RATIO`] ξ∥,
+//!   [`MIN_COUPLING_LENGTH`]) (no root above it: the point is unsolved; the first sign
 //!   change found from ξ∥ down brackets the root). Brent's method in x.
 //! * A_c/A_0 from Eq. 17 **[reading: no lost constant, 808]**.
 
@@ -22,7 +23,9 @@ use crate::contact::gap::GapSolver;
 use crate::error::{check_fractal_dimension, check_positive, Error, Result};
 use crate::material::{MasterCurve, ShiftAt, Source};
 use crate::numerics::brent_root;
-use crate::readings::{gap_from_summit_gap, sigma_s, EQ13_PREFACTOR, EQ15_PREFACTOR, EQ17_DENOMINATOR};
+use crate::readings::{
+    gap_from_summit_gap, sigma_s, EQ13_PREFACTOR, EQ15_PREFACTOR, EQ17_DENOMINATOR, MIN_COUPLING_LENGTH,
+};
 use crate::tolerances::{
     CONTACT_BRACKET_STEP, CONTACT_FTOL, CONTACT_LAMBDA_FLOOR_RATIO, CONTACT_MAX_ITER, CONTACT_XTOL,
 };
@@ -186,7 +189,14 @@ pub fn solve_point(
         0.0
     } else {
         let mut h = |x: f64| e * x - ln_cq - (ln_modulus(x) - ln_g1);
-        let floor = CONTACT_LAMBDA_FLOOR_RATIO.ln();
+        // the floor of λ_min: 12 decades below ξ∥, and never below the smallest length at
+        // which continuum viscoelasticity means anything (a reading, readings.rs)
+        let floor = CONTACT_LAMBDA_FLOOR_RATIO.ln().max((MIN_COUPLING_LENGTH / track.xi_par).ln());
+        if floor >= 0.0 {
+            (c.lambda_min, c.omega_max, c.modulus_max, c.contact_area) = (nan, nan, nan, nan);
+            c.extrapolated = window_outside_table(curve, ex, nan);
+            return Ok(c);
+        }
         let h0 = -ln_cq;
         let mut hi = 0.0;
         let mut fhi = h0;

@@ -289,7 +289,13 @@ impl FrictionModel {
     ) -> Result<(Point, f64, f64)> {
         let fail = |why: String| Error::NoConvergence {
             method: "contact temperature T_c = T_bulk + ΔT(μ_k(T_c)) (docs/model.md §8)",
-            reason: format!("at point {i} (σ0 = {p} Pa, v = {v} m/s, T_bulk = {tb} °C): {why}"),
+            reason: format!(
+                "at point {i} (σ0 = {p} Pa, v = {v} m/s, T_bulk = {tb} °C): {why}. The flash \
+                 temperature grows as μ_k σ0 √(v ℓ_c): check the units of σ0 (Pa) and v (m/s); a \
+                 compound valid to higher temperatures, a shorter contact length \
+                 (FlashTemperature(contact_length=...)), the nominal heat area, or a lower \
+                 pressure or speed keep T_c inside its range"
+            ),
         };
         let s0 = self.chain_at(th, table, p, v, tb, tau)?;
         if !s0.pt.c.solved {
