@@ -196,3 +196,25 @@ def test_a_tire_that_needs_pressures_where_the_chain_fails_is_refused_with_advic
     model = rt.FrictionModel(tr, PRONY, tau_s=1e6)
     with pytest.raises(rt.InvalidDataError, match="Gaussian height distribution"):
         model.tire(400.0, 0.15, 0.2, 3e7, mu_s=1.5, vehicle_speed=20.0, temperature=20.0)
+
+
+def test_velocity_interpolation_of_the_law_agrees_with_sampling_every_slip(
+    tracks: dict[str, rt.Track], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The hand-over samples μ_k at 64 sliding velocities per decade and interpolates in
+    # (ln v, ln μ) for the slips between; sampling each slip's own v_s is the reference. The
+    # linear interpolation error is ~h² |d² ln μ/d(ln v)²|/8 with h = ln 10/64: ~1e-5 here.
+    import rubbertrac_rs.friction._model as fm
+
+    model = rt.FrictionModel(
+        tracks["captif-1"], rt.representative_compound(), tau_s=1e6, thermal=rt.FlashTemperature()
+    )
+    tire = model.tire(*GEOM, mu_s=1.5, vehicle_speed=30.0, temperature=20.0)
+    s = np.linspace(0.0, 1.0, 2001)  # more slips than velocity nodes (353): interpolated
+    vs = np.maximum(s * 30.0, 1e-4)[:, None] * np.ones((1, 3))
+    assert fm._velocity_nodes(vs, np.ones((s.size, 3))) is not None
+    fast = tire.curve(s).mu
+    monkeypatch.setattr(fm, "_velocity_nodes", lambda v, p: None)
+    exact = tire.curve(s).mu
+    np.testing.assert_allclose(fast, exact, rtol=5e-5, atol=1e-12)
+    assert fast[-1] == exact[-1]  # the fastest slip is a node

@@ -42,6 +42,14 @@ TIRE_MIN_HOLDING_RATIO = 0.1
 #: end-slope continuation of a flat end, below.
 TIRE_FLOOR_PRESSURE_RATIO = 1e-12
 
+#: FrictionModel.tire: μ_k is sampled at this many sliding velocities per decade (log-spaced
+#: between the slowest and the fastest slip of a call, both exact) and interpolated linearly
+#: in (ln v, ln μ) for the slips between them, when that is fewer evaluations than one per
+#: slip. μ_k(v) of a compound is smooth in ln v; measured on the demo (CAPTIF station 0,
+#: built-in compound, 20 m/s, 1001 slips): μ(S) within 1e-5 (9e-6 relative) of sampling
+#: every slip, isothermal and with flash heating, at 1/5–1/6 of the time.
+TIRE_VELOCITY_NODES_PER_DECADE = 64
+
 #: A_c/A_0 at or above this is full contact, where Eq. 17 (a partial-contact law) no longer
 #: holds: such points are reported unsolved (NaN) by FrictionModel.evaluate.
 CONTACT_AREA_MAX = 1.0

@@ -20,6 +20,7 @@ from rubbertrac_rs._readings import (
     TIRE_MIN_HOLDING_RATIO,
     TIRE_MIN_SLIDING_VELOCITY,
     TIRE_PRESSURE_DECADES,
+    TIRE_VELOCITY_NODES_PER_DECADE,
 )
 from rubbertrac_rs._validation import as_float_array, finite, positive
 from rubbertrac_rs._warnings import DescriptorWarning
@@ -579,6 +580,10 @@ class FrictionModel:
         * *velocity floor*: v_s below ``min_velocity`` (m/s; at S → 0 the slip velocity
           vanishes, where Eq. 11 has no excitation) is taken at ``min_velocity``.
 
+        μ_k is sampled at ``TIRE_VELOCITY_NODES_PER_DECADE`` (64) sliding velocities per
+        decade and interpolated linearly in (ln v, ln μ) between them when a call holds more
+        slips than that (μ(S) within ~1e-5 of sampling every slip, measured).
+
         The continuation concerns only the patch ends; the tire is refused when the chain
         does not hold down to p_m·``TIRE_MIN_HOLDING_RATIO`` (p_m/10).
 
@@ -627,14 +632,26 @@ class FrictionModel:
         grid[-1] = pm
         holding = TIRE_MIN_HOLDING_RATIO * pm
 
+        def sample(pp: NDArray[np.float64], vv: NDArray[np.float64]) -> NDArray[np.float64]:
+            r = self.evaluate(pp, vv, t)
+            mu = np.array(r.mu, dtype=np.float64, ndmin=2)
+            ok = np.array(np.asarray(r.solved) & ~np.asarray(r.confined) & (mu > 0), ndmin=2)
+            return _continue_low_pressures(mu, ok, pp, vv, holding, t)
+
         def law(p: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
             # column 0 is the floor node: the rule's constant continuation below the grid
             pp = np.array(p, ndmin=2)[:, 1:]
             vv = np.maximum(np.array(v, ndmin=2)[:, 1:], vmin)
-            r = self.evaluate(pp, vv, t)
-            mu = np.array(r.mu, dtype=np.float64, ndmin=2)
-            ok = np.array(np.asarray(r.solved) & ~np.asarray(r.confined) & (mu > 0), ndmin=2)
-            out = _continue_low_pressures(mu, ok, pp, vv, holding, t)
+            nodes = _velocity_nodes(vv, pp)
+            if nodes is None:
+                out = sample(pp, vv)
+            else:
+                # one row per velocity node, ln μ interpolated linearly in ln v in between
+                shape = (nodes.size, pp.shape[1])
+                table = sample(
+                    np.broadcast_to(pp[0], shape), np.broadcast_to(nodes[:, None], shape)
+                )
+                out = _interpolate_in_velocity(np.log(nodes), np.log(table), np.log(vv[:, 0]))
             return np.concatenate([out[:, :1], out], axis=1)
 
         grid = np.concatenate([[pm * TIRE_FLOOR_PRESSURE_RATIO], grid])
@@ -685,6 +702,31 @@ class FrictionModel:
             f"hysteresis_prefactor={self.hysteresis_prefactor!r}, "
             f"spectrum_length={self.spectrum_length!r}, thermal={self.thermal!r})"
         )
+
+
+def _velocity_nodes(v: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """Velocity nodes of the tire's law (``TIRE_VELOCITY_NODES_PER_DECADE`` per decade from the
+    lowest to the highest sliding velocity of the rows, both ends exact), or None where
+    sampling every row is cheaper or the rows do not share one pressure grid."""
+    rows = v[:, 0]
+    lo, hi = float(rows.min()), float(rows.max())
+    if hi <= lo or not (np.all(v == rows[:, None]) and np.all(p == p[0])):
+        return None
+    k = int(math.ceil(math.log10(hi / lo) * TIRE_VELOCITY_NODES_PER_DECADE)) + 1
+    if 2 * k >= np.unique(rows).size:
+        return None
+    nodes = np.exp(np.linspace(math.log(lo), math.log(hi), k))
+    nodes[0], nodes[-1] = lo, hi
+    return nodes
+
+
+def _interpolate_in_velocity(
+    ln_nodes: NDArray[np.float64], ln_table: NDArray[np.float64], ln_v: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """μ at the rows' velocities from the node rows, linear in (ln v, ln μ)."""
+    j = np.clip(np.searchsorted(ln_nodes, ln_v) - 1, 0, ln_nodes.size - 2)
+    w = ((ln_v - ln_nodes[j]) / (ln_nodes[j + 1] - ln_nodes[j]))[:, None]
+    return np.asarray(np.exp((1.0 - w) * ln_table[j] + w * ln_table[j + 1]))
 
 
 def _continue_low_pressures(
