@@ -172,8 +172,8 @@ def _friction(track: Any, args: argparse.Namespace) -> dict[str, Any]:
         )
     le = model.load_exponent(np.geomspace(0.05e6, 0.6e6, 8), 1.0, T)
     print(
-        f"          load exponent at 1 m/s: μ = μ_0 (σ0/p_m)^(−n), μ_0 = {le.mu_0:.4f}, "
-        f"n = {le.n:.4f}, p_m = {le.reference_pressure / 1e6:g} MPa"
+        f"          load exponent at 1 m/s over 0.05–0.6 MPa: μ = μ_0 (σ0/p_0)^(−n), "
+        f"μ_0 = {le.mu_0:.4f} at p_0 = {le.reference_pressure / 1e6:g} MPa, n = {le.n:.4f}"
     )
     pm = 1.5 * DEMO_TIRE[0] / (DEMO_TIRE[1] * DEMO_TIRE[2])
     slips = np.linspace(0.0, 1.0, 401)

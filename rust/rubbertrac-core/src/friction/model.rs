@@ -341,15 +341,21 @@ impl FrictionModel {
                 if let Some(i) = points.par_iter().position_first(|pt| pt.c.extrapolated) {
                     let (lo, hi) = t.omega_range();
                     let pt = &points[i];
+                    let at_t = self.curve.log_shift("temperature", temp(i)).map_or(f64::NAN, |s| s.log_at);
+                    let a_t = 10f64.powf(at_t);
+                    let top = if pt.c.omega_max.is_finite() { pt.c.omega_max } else { pt.omega_min };
                     return Err(Error::data(
                         "omega",
                         format!(
-                            "at point {i} the excitation window ω = {:e} … {:e} rad/s (T = {} °C) \
-                             reaches outside the measured master curve ({lo:e} … {hi:e} rad/s at T_ref); \
-                             build it with extrapolate=True to continue it (flagged)",
+                            "at point {i} the excitation window ω = {:.4e} … {:.4e} rad/s at T = {} °C, \
+                             reduced to T_ref ω a_T = {:.4e} … {:.4e} rad/s (log10 a_T = {at_t:.3}), \
+                             reaches outside the measured master curve ({lo:.4e} … {hi:.4e} rad/s at \
+                             T_ref); build it with extrapolate=True to continue it (flagged)",
                             pt.omega_min,
-                            pt.c.omega_max,
-                            temp(i)
+                            top,
+                            temp(i),
+                            pt.omega_min * a_t,
+                            top * a_t,
                         ),
                     ));
                 }
