@@ -50,16 +50,11 @@ TIRE_FLOOR_PRESSURE_RATIO = 1e-12
 #: every slip, isothermal and with flash heating, at 1/5–1/6 of the time.
 TIRE_VELOCITY_NODES_PER_DECADE = 64
 
-#: A_c/A_0 at or above this is full contact, where Eq. 17 (a partial-contact law) no longer
-#: holds: such points are reported unsolved (NaN) by FrictionModel.evaluate.
-CONTACT_AREA_MAX = 1.0
-
 PYTHON_READINGS: dict[str, float | str] = {
     "friction_descriptors": FRICTION_DESCRIPTORS,
     "summit_window_descriptors": SUMMIT_WINDOW_DESCRIPTORS,
     "tire_min_sliding_velocity": TIRE_MIN_SLIDING_VELOCITY,
     "tire_pressure_decades": TIRE_PRESSURE_DECADES,
-    "contact_area_max": CONTACT_AREA_MAX,
     "tire_static_law": TIRE_STATIC_LAW,
     "tire_static_fit_decades": TIRE_STATIC_FIT_DECADES,
     "tire_static_max_exponent": TIRE_STATIC_MAX_EXPONENT,

@@ -15,7 +15,6 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._readings import (
-    CONTACT_AREA_MAX,
     TIRE_FLOOR_PRESSURE_RATIO,
     TIRE_MIN_HOLDING_RATIO,
     TIRE_MIN_SLIDING_VELOCITY,
@@ -421,20 +420,8 @@ class FrictionModel:
         tau_points = None
         if self._tau_callable is not None:
             tau_points = self._sample_tau(flat[1])
+        # full contact (A_c/A_0 >= 1, outside Eq. 17) comes back unsolved from the core
         out = self._kernel.evaluate(flat[0], flat[1], flat[2], tau_points)
-        # Eq. 17 is unbounded as the gap falls far below the heights: A_c/A_0 >= 1 is full
-        # contact, outside the model (the gap, λ_min, μ_adh there are not physical). Such
-        # points are unsolved, never returned as numbers.
-        area = np.asarray(out["contact_area"], dtype=np.float64)
-        full = area >= CONTACT_AREA_MAX
-        if full.any():
-            for k in _FLOAT_FIELDS:
-                v = np.array(out[k], dtype=np.float64)
-                v[full] = np.nan
-                out[k] = v
-            solved = np.array(out["solved"], dtype=bool)
-            solved[full] = False
-            out["solved"] = solved
         fields = {k: np.asarray(v).reshape(shape)[()] for k, v in out.items()}
         return FrictionResult(**fields)
 

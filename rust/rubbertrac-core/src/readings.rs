@@ -34,6 +34,11 @@ pub const EQ17_DENOMINATOR: f64 = 808.0;
 /// where (λ_min/ξ∥)^(3D−6) varies slowly) is reported unsolved, never as a number.
 pub const MIN_COUPLING_LENGTH: f64 = 1e-9;
 
+/// A_c/A_0 at or above this is full contact **[reading]**: Eq. 17 is a partial-contact law,
+/// unbounded as the gap falls far below the heights (e.g. 10⁸ Pa on the paper's asphalt), so
+/// such points are reported unsolved with every number NaN, never as numbers.
+pub const CONTACT_AREA_MAX: f64 = 1.0;
+
 /// Eq. 12: <δ> = b σ F_1(t); the default b (a calibration constant: Eq. 12 is a proportionality).
 pub const DEFAULT_PENETRATION_FACTOR: f64 = 1.0;
 
@@ -265,6 +270,7 @@ pub fn table() -> Vec<(&'static str, f64)> {
         ("eq17_denominator", EQ17_DENOMINATOR),
         ("default_penetration_factor", DEFAULT_PENETRATION_FACTOR),
         ("min_coupling_length", MIN_COUPLING_LENGTH),
+        ("contact_area_max", CONTACT_AREA_MAX),
         ("hysteresis_prefactor_pi", HysteresisPrefactor::Pi.value()),
         ("hysteresis_prefactor_printed", HysteresisPrefactor::Printed.value()),
     ]

@@ -26,7 +26,7 @@ use crate::friction::adhesion::{mu_adh, ShearStrength};
 use crate::friction::hysteresis::{mu_hys, Integrand};
 use crate::friction::thermal::FlashTemperature;
 use crate::material::{MasterCurve, Source};
-use crate::readings::{HysteresisPrefactor, SpectrumLength};
+use crate::readings::{HysteresisPrefactor, SpectrumLength, CONTACT_AREA_MAX};
 use crate::tolerances::HYSTERESIS_TABLE_MIN_POINTS;
 
 /// The choices of the chain that are not the track, the compound or τ_s: the calibration
@@ -320,6 +320,9 @@ impl FrictionModel {
             Ok(())
         })?;
         self.refuse_extrapolated(&points, |i| at(temperature, i))?;
+        points.par_iter_mut().for_each(|pt| {
+            unsolve_full_contact(pt);
+        });
         let mut m = self.columns(&points);
         m.contact_temperature = (0..n)
             .into_par_iter()
@@ -385,6 +388,20 @@ impl FrictionModel {
         m.extrapolated = points.par_iter().map(|p| p.c.extrapolated).collect();
         m
     }
+}
+
+/// Full contact (A_c/A_0 ≥ [`CONTACT_AREA_MAX`], outside the partial-contact Eq. 17): the point
+/// becomes unsolved with every number NaN. Returns whether it was.
+pub(super) fn unsolve_full_contact(pt: &mut Point) -> bool {
+    if !(pt.c.solved && pt.c.contact_area >= CONTACT_AREA_MAX) {
+        return false;
+    }
+    let nan = f64::NAN;
+    pt.c.solved = false;
+    (pt.c.gap, pt.c.summit_gap, pt.c.lambda_min, pt.c.omega_max, pt.c.contact_area) =
+        (nan, nan, nan, nan, nan);
+    (pt.penetration, pt.k, pt.mu_hys, pt.mu_adh, pt.tau, pt.omega_min) = (nan, nan, nan, nan, nan, nan);
+    true
 }
 
 #[cfg(test)]

@@ -42,7 +42,7 @@ use crate::contact::coupling::{solve_point, Excitation};
 use crate::error::{Error, Result};
 use crate::friction::adhesion::mu_adh;
 use crate::friction::hysteresis::{mu_hys, Integrand, LossTable};
-use crate::friction::model::{at, FrictionMap, FrictionModel, Point};
+use crate::friction::model::{at, unsolve_full_contact, FrictionMap, FrictionModel, Point};
 use crate::numerics::brent_root;
 use crate::readings::{ContactLength, HeatArea};
 use crate::tolerances::{
@@ -468,11 +468,13 @@ impl FrictionModel {
                 self.contact_point(th, &table, i, p, v, tb, tau)
             })
             .collect::<Result<_>>()?;
-        let points: Vec<Point> = solved.par_iter().map(|s| s.0).collect();
+        let mut points: Vec<Point> = solved.par_iter().map(|s| s.0).collect();
         self.refuse_extrapolated(&points, |i| solved[i].1)?;
+        let full: Vec<bool> = points.par_iter_mut().map(unsolve_full_contact).collect();
         let mut m = self.columns(&points);
-        m.contact_temperature = solved.par_iter().map(|s| s.1).collect();
-        m.temperature_rise = solved.par_iter().map(|s| s.2).collect();
+        let nan_if = |i: usize, x: f64| if full[i] { f64::NAN } else { x };
+        m.contact_temperature = (0..n).into_par_iter().map(|i| nan_if(i, solved[i].1)).collect();
+        m.temperature_rise = (0..n).into_par_iter().map(|i| nan_if(i, solved[i].2)).collect();
         Ok(m)
     }
 }

@@ -55,3 +55,27 @@ fn bad_points_are_refused_before_work() {
     assert!(e.to_string().contains("temperature"), "{e}");
     assert!(m.evaluate(&[1e5, 2e5], &[1.0, 2.0, 3.0], &[20.0], None).is_err());
 }
+
+#[test]
+fn full_contact_is_unsolved_with_every_number_nan() {
+    // GPa pressures on the paper's asphalt: Eq. 17 gives A_c/A_0 ≥ 1, outside the
+    // partial-contact model; the map reports the point unsolved (the rule lives here)
+    let dist = HeightDistribution::gaussian();
+    let m = model(&dist);
+    let tr = *m.track();
+    let ex = Excitation::new(&tr, &m.curve, 1.0, 20.0).unwrap();
+    // the first pressure, in quarter decades from 1 GPa, where the raw chain gives A_c/A_0 ≥ 1
+    let p_full = (0..40)
+        .map(|k| 1e9 * 10f64.powf(0.25 * k as f64))
+        .find(|&p| {
+            let c = solve_point(&tr, &m.gap, &m.curve, &ex, p).unwrap();
+            c.solved && c.contact_area >= crate::readings::CONTACT_AREA_MAX
+        })
+        .expect("a full-contact pressure");
+    let r = m.evaluate(&[3e5, p_full], &[1.0], &[20.0], None).unwrap();
+    assert!(r.solved[0] && r.contact_area[0] < crate::readings::CONTACT_AREA_MAX);
+    assert!(!r.solved[1]);
+    for col in [&r.mu, &r.mu_hys, &r.mu_adh, &r.gap, &r.lambda_min, &r.contact_area, &r.contact_temperature] {
+        assert!(col[1].is_nan());
+    }
+}
