@@ -1,7 +1,8 @@
 """Shared test configuration: hypothesis profiles and data paths.
 
 ``HYPOTHESIS_PROFILE=ci`` (set by scripts/test) runs derandomised, so CI is reproducible;
-``dev`` (default) draws fresh examples each run.
+``dev`` (default) draws fresh examples each run; ``random`` does too, for a bounded number
+of examples (the second property-test run of scripts/test).
 """
 
 from __future__ import annotations
@@ -21,6 +22,11 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.register_profile("dev", max_examples=40, deadline=None)
+# fresh random draws, bounded: scripts/test runs the property tests under it too, so that the
+# derandomised ci profile cannot hide a failure behind a fixed seed
+settings.register_profile(
+    "random", max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 
 DATA = Path(__file__).resolve().parents[1] / "python" / "rubbertrac_rs" / "data"

@@ -1803,12 +1803,8 @@ def test_masked_array_dropouts_are_respected_or_refused() -> None:
         assert re.search(r"\bz\b", str(e))
         return
     want = rt.height_difference_correlation(as_nan, 1e-4)
-    if not np.array_equal(got.count, want.count):
-        pytest.xfail(
-            "_validation.as_float_array: np.asarray(masked array) drops the mask, so masked "
-            f"points are used as heights (counts {got.count.tolist()} instead of "
-            f"{want.count.tolist()}); fill them with NaN or refuse np.ma input"
-        )
+    # masked points are dropouts, as NaN is (np.asarray of a masked array would drop the mask)
+    np.testing.assert_array_equal(got.count, want.count)
     np.testing.assert_allclose(got.cz, want.cz)
 
 
@@ -1852,12 +1848,7 @@ def test_despike_of_one_point_returns_it_or_refuses_naming_z() -> None:
     try:
         d = rt.despike(np.array([1e-3]))
     except rt.RubbertracError as e:
-        if "window" in str(e) and not re.search(r"\bz\b", str(e)):
-            pytest.xfail(
-                "despike(np.array([1e-3])) with the default window=401 raises 'window must be "
-                "an odd number of samples >= 3, got 1': _preprocess.py clips the window to the "
-                "row length and the core blames the window the caller did not pass"
-            )
+        # the caller passed no window: the message must blame the data, not the window
         assert re.search(r"\bz\b", str(e))
         return
     assert d.removed == 0 and d.z.tolist() == [1e-3]
@@ -2300,12 +2291,8 @@ def test_core_tail_integral_methods_stay_finite_or_refuse() -> None:
                 v = _core.tail_integral(2.0, a, method)
             except rt.RubbertracError:
                 continue
-            if not (0.0 <= v <= 2.0):
-                pytest.xfail(
-                    f"_core.tail_integral(2.0, {a:g}, {method!r}) returns {v} (I_β lies in "
-                    "[0, 2/(β − 1)] = [0, 2]): the forced series overflows at large a instead "
-                    "of refusing (rust/rubbertrac-core/src/surface/synth.rs, work in progress)"
-                )
+            # I_β lies in [0, 2/(β − 1)] = [0, 2]; a value outside it must be refused instead
+            assert 0.0 <= v <= 2.0, (a, method, v)
 
 
 def test_every_core_function_is_called_with_bad_input() -> None:

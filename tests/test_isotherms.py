@@ -326,7 +326,10 @@ def test_wlf_and_arrhenius_fits_of_the_pyvisco_shifts(data_dir: Path) -> None:
 
 
 def test_the_bundled_sweep_is_an_example(data_dir: Path) -> None:
-    assert rt.example_path("pyvisco-raw") == data_dir / "pyvisco" / "freq_user_raw.csv"
+    # the installed package's own copy (a wheel install has no repository path)
+    path = rt.example_path("pyvisco-raw")
+    assert path.name == "freq_user_raw.csv" and path.parent.name == "pyvisco"
+    assert path.read_bytes() == (data_dir / "pyvisco" / "freq_user_raw.csv").read_bytes()
     assert rt.example_path("pyvisco-master").is_file()
     assert (data_dir / "pyvisco" / "freq_raw__shift_factors.csv").is_file()
     assert (data_dir / "pyvisco" / "LICENSE").is_file()

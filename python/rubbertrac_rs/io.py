@@ -2003,4 +2003,5 @@ def _png_samples(rows: NDArray[np.uint8], pw: int, channels: int, depth: int) ->
     bitarr = np.unpackbits(rows, axis=1)  # most significant bit first, as PNG packs them
     groups = bitarr[:, : pw * depth].reshape(ph, pw, depth)
     weights = (1 << np.arange(depth - 1, -1, -1)).astype(np.uint8)
-    return (groups * weights).sum(axis=2).astype(np.uint8)[..., None]
+    out: NDArray[Any] = (groups * weights).sum(axis=2).astype(np.uint8)[..., None]
+    return out

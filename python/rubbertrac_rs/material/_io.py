@@ -332,7 +332,7 @@ def _read_text(path: Path, delimiter: str | None) -> tuple[list[list[str]], bool
 
 def _read_xls(path: Path, sheet: str | None) -> tuple[list[list[Any]], dict[str, Any]]:
     try:
-        import xlrd  # type: ignore[import-untyped]
+        import xlrd
     except ImportError:
         raise DmaFormatError(
             f"{path}: reading .xls needs the xlrd package (pip install xlrd, or the "

@@ -199,8 +199,10 @@ class SelfAffine:
 
 
 def _real_array(name: str, value: Any) -> NDArray[np.float64]:
-    """Real numbers (any shape, NaN allowed) as float64, or InvalidParameterError naming it."""
-    return as_float_array(name, value, allow_empty=True, error=InvalidParameterError)
+    """Real numbers (any shape, NaN allowed) as float64 of the input's own shape (0-d for a
+    scalar, like a NumPy ufunc), or InvalidParameterError naming it."""
+    arr = as_float_array(name, value, allow_empty=True, error=InvalidParameterError)
+    return arr.reshape(np.shape(value))
 
 
 def _range(name: str, value: Any) -> tuple[float, float] | None:

@@ -92,7 +92,8 @@ def static_law(
         at_fit = (1 - w) * ln_mu[..., j - 1] + w * ln_mu[..., j]
     slope = (ln_mu[..., -1] - at_fit) / (-x_fit)
     n = np.clip(-slope, 0.0, TIRE_STATIC_MAX_EXPONENT)
-    return mu_s * np.exp(-n[..., None] * x)
+    law: NDArray[np.float64] = mu_s * np.exp(-n[..., None] * x)
+    return law
 
 
 def _check_end_slope(ln_p: NDArray[np.float64], ln_mu: NDArray[np.float64]) -> None:

@@ -88,25 +88,3 @@ fn gaussian_taylor_tables_agree_with_the_quadrature() {
     }
     assert!(gauss_ln_tabulated(1.5, 41.0).is_none());
 }
-
-#[test]
-#[ignore = "timing probe, run by hand with --release --ignored --nocapture"]
-fn timing_probe_of_the_empirical_build() {
-    use std::time::Instant;
-    let n = 10_000_000;
-    let mut state = 1u64;
-    let z: Vec<f64> = (0..n)
-        .map(|_| {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        })
-        .collect();
-    let mut s = z.clone();
-    crate::parallel::install(|| s.par_sort_unstable_by(f64::total_cmp));
-    let t = Instant::now();
-    let _tree = Tree::build(&s);
-    eprintln!("tree {:?}", t.elapsed());
-    let t = Instant::now();
-    let _d = HeightDistribution::empirical(&z, true).unwrap();
-    eprintln!("all {:?}", t.elapsed());
-}
