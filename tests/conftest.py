@@ -25,7 +25,10 @@ settings.register_profile("dev", max_examples=40, deadline=None)
 # fresh random draws, bounded: scripts/test runs the property tests under it too, so that the
 # derandomised ci profile cannot hide a failure behind a fixed seed
 settings.register_profile(
-    "random", max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+    "random",
+    max_examples=int(os.environ.get("HYPOTHESIS_MAX_EXAMPLES", "15")),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 

@@ -455,3 +455,18 @@ def test_general_brush_tire_is_immutable() -> None:
     g = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(p, (p / pm) ** -0.2), mu_s=1.2)
     with pytest.raises(AttributeError, match="immutable"):
         g.load = 8000.0  # type: ignore[misc]
+
+
+def test_general_tire_with_a_table_pickles_and_reads_its_geometry_from_the_core() -> None:
+    import pickle
+
+    p = np.geomspace(1e2, 4e5, 50)
+    g = rt.GeneralBrushTire(*GEOM, mu=(p, 0.9 * (p / 2e5) ** -0.2), mu_s=1.1)
+    back = pickle.loads(pickle.dumps(g))
+    s = np.linspace(0.0, 1.0, 11)
+    np.testing.assert_array_equal(back.curve(s).mu, g.curve(s).mu)
+    # Eqs. 25, 29, 31, 36 from the one home (the core), the same as the power-law tire's
+    t = rt.BrushTire(*GEOM, mu0=0.9, mu_s=1.1, n=0.2)
+    assert (back.p_m, back.C_s) == (t.p_m, t.C_s)
+    assert back.critical_adhesional_slip == t.critical_adhesional_slip
+    assert back.critical_slip == t.critical_slip

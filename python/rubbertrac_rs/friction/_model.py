@@ -609,11 +609,7 @@ class FrictionModel:
             raise InvalidParameterError(f"pressure_decades must be in (0, 6], got {dec}")
         t = finite("temperature", temperature)
         vx = positive("vehicle_speed", vehicle_speed)
-        pm = (
-            1.5
-            * positive("load", load)
-            / (positive("width", width) * positive("contact_length", contact_length))
-        )
+        pm = _core.TireGeometry(load, contact_length, width, kx).peak_pressure  # Eq. 25
         k = max(int(math.ceil(dec * 40)), 2)
         grid = pm * 10.0 ** (np.linspace(-dec, 0.0, k + 1))
         grid[-1] = pm

@@ -227,11 +227,9 @@ class GeneralBrushTire:
         self.vehicle_speed = (
             None if vehicle_speed is None else positive("vehicle_speed", vehicle_speed)
         )
-        pm = 1.5 * self.load / (self.width * self.contact_length)
-        if not (math.isfinite(pm) and pm > 0.0):
-            raise InvalidParameterError(
-                f"load, contact_length, width: p_m = 3 F_z/(2 w l) = {pm} is not finite and > 0"
-            )
+        # Eqs. 25, 29, 31, 36 have one home, the core's tire geometry (checked there)
+        self._geometry = _core.TireGeometry(self.load, self.contact_length, self.width, self.kx)
+        pm = self._geometry.peak_pressure
         self.p_m = pm
         if callable(mu):
             self._func: Callable[..., ArrayLike] | None = mu
@@ -286,19 +284,18 @@ class GeneralBrushTire:
     @property
     def C_s(self) -> float:  # noqa: N802 - the paper's symbol
         """Slip stiffness C_s = w l² k_x/2 in N (Eq. 29)."""
-        return 0.5 * self.width * self.contact_length**2 * self.kx
+        return self._geometry.slip_stiffness
 
     @property
     def critical_adhesional_slip(self) -> float:
         """S*_aC = 3μ_s F_z/C_s (Eq. 31), with μ_s the static coefficient at p_m."""
-        return 3.0 * self.mu_s * self.load / self.C_s
+        return self._geometry.critical_adhesional_slip(self.mu_s)
 
     @property
     def critical_slip(self) -> float:
         """S*_C = S*_aC/(1 + S*_aC) (Eq. 36); full sliding there only for a law without
         pressure dependence."""
-        s = self.critical_adhesional_slip
-        return s / (1.0 + s)
+        return self._geometry.critical_slip(self.mu_s)
 
     def _end_at_p_m(
         self, p: NDArray[np.float64], mu: NDArray[np.float64] | None = None

@@ -73,6 +73,50 @@ impl BrushTireKernel {
     }
 }
 
+/// The geometry and stiffness of a brush tire (F_z, l, w, k_x), checked, and what follows from
+/// them alone (Eqs. 25, 29, 31, 36): the one home of those formulas for every tire.
+#[pyclass(frozen, module = "rubbertrac_rs._core")]
+pub struct TireGeometry {
+    inner: Geometry,
+}
+
+#[pymethods]
+impl TireGeometry {
+    /// load (N), contact_length, width (m), kx (N/m³), each finite and > 0.
+    #[new]
+    fn new(load: f64, contact_length: f64, width: f64, kx: f64) -> PyResult<Self> {
+        Geometry::new(load, contact_length, width, kx).map(|inner| TireGeometry { inner }).map_err(to_py)
+    }
+
+    /// Pickling: rebuilt from (load, contact_length, width, kx).
+    fn __getnewargs__(&self) -> (f64, f64, f64, f64) {
+        let g = &self.inner;
+        (g.load, g.contact_length, g.width, g.kx)
+    }
+
+    /// p_m = 3F_z/(2wl) (Eq. 25), Pa.
+    #[getter]
+    fn peak_pressure(&self) -> f64 {
+        self.inner.peak_pressure()
+    }
+
+    /// C_s = w l² k_x/2 (Eq. 29), N.
+    #[getter]
+    fn slip_stiffness(&self) -> f64 {
+        self.inner.slip_stiffness()
+    }
+
+    /// S*_aC = 3μ_s F_z/C_s (Eq. 31) for the static coefficient μ_s at p_m.
+    fn critical_adhesional_slip(&self, mu_s: f64) -> f64 {
+        self.inner.critical_adhesional_slip(mu_s)
+    }
+
+    /// S*_C = S*_aC/(1 + S*_aC) (Eq. 36).
+    fn critical_slip(&self, mu_s: f64) -> f64 {
+        self.inner.critical_slip(mu_s)
+    }
+}
+
 /// f₁(α_s; γ) (Eq. 35).
 #[pyfunction]
 fn tire_f1<'py>(
@@ -160,6 +204,7 @@ fn slip_shares<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<BrushTireKernel>()?;
+    m.add_class::<TireGeometry>()?;
     m.add_function(wrap_pyfunction!(tire_f1, m)?)?;
     m.add_function(wrap_pyfunction!(tire_f2_published, m)?)?;
     m.add_function(wrap_pyfunction!(brush_curve_tabulated, m)?)?;

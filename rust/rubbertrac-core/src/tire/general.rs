@@ -29,58 +29,15 @@
 
 use rayon::prelude::*;
 
-use crate::error::{check_positive, Error, Result};
+use crate::error::{Error, Result};
 use crate::material::Pchip;
 use crate::parallel;
+pub use crate::tire::Geometry;
 use crate::tire::{adhesional_slip, check_slips, Curve};
 use crate::tolerances::{
     GENERAL_DE_STEP, GENERAL_DE_TMAX, GENERAL_MIN_LN_X, GENERAL_PM_COVER_RTOL, GENERAL_ROOT_MAX_ITER,
     GENERAL_ROOT_TTOL, GENERAL_SCAN_LOGIT, GENERAL_SCAN_POINTS,
 };
-
-/// The geometry and stiffness of a brush tire (no friction law).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Geometry {
-    /// Load F_z, N.
-    pub load: f64,
-    /// Contact length l, m.
-    pub contact_length: f64,
-    /// Contact width w, m.
-    pub width: f64,
-    /// Tread stiffness per unit area k_x, N/m³.
-    pub kx: f64,
-}
-
-impl Geometry {
-    /// Checked: every value finite and > 0, and p_m and K = k_x l/p_m finite and > 0.
-    pub fn new(load: f64, contact_length: f64, width: f64, kx: f64) -> Result<Self> {
-        let g = Geometry {
-            load: check_positive("load", load)?,
-            contact_length: check_positive("contact_length", contact_length)?,
-            width: check_positive("width", width)?,
-            kx: check_positive("kx", kx)?,
-        };
-        let (pm, k) = (g.peak_pressure(), g.stiffness_ratio());
-        if !(pm.is_finite() && pm > 0.0 && k.is_finite() && k > 0.0) {
-            return Err(Error::parameter(
-                "load, contact_length, width, kx",
-                format!("values giving p_m = {pm}, k_x l/p_m = {k}"),
-                "such that p_m and k_x l/p_m are finite and > 0",
-            ));
-        }
-        Ok(g)
-    }
-
-    /// p_m = 3F_z/(2wl) (Eq. 25), Pa.
-    pub fn peak_pressure(&self) -> f64 {
-        1.5 * self.load / (self.width * self.contact_length)
-    }
-
-    /// K = k_x l/p_m: the stick stress is K S_a x p_m.
-    pub fn stiffness_ratio(&self) -> f64 {
-        self.kx * self.contact_length / self.peak_pressure()
-    }
-}
 
 /// One row of the local law: ln μ_k and ln μ_st over ln p.
 struct Law {

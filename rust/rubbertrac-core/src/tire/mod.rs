@@ -32,10 +32,7 @@ use brush::{Breakaway, BreakawaySolver, PowerLawForce, BLOCK};
 /// The tire of the brush model: geometry, stiffness and the power-law local friction.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BrushTire {
-    load: f64,
-    contact_length: f64,
-    width: f64,
-    kx: f64,
+    geometry: Geometry,
     mu0: f64,
     mu_s: f64,
     n: f64,
@@ -152,6 +149,67 @@ pub fn adhesional_slip(slip: f64) -> f64 {
     }
 }
 
+/// The geometry and stiffness of a brush tire (no friction law).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Geometry {
+    /// Load F_z, N.
+    pub load: f64,
+    /// Contact length l, m.
+    pub contact_length: f64,
+    /// Contact width w, m.
+    pub width: f64,
+    /// Tread stiffness per unit area k_x, N/m³.
+    pub kx: f64,
+}
+
+impl Geometry {
+    /// Checked: every value finite and > 0, and p_m and K = k_x l/p_m finite and > 0.
+    pub fn new(load: f64, contact_length: f64, width: f64, kx: f64) -> Result<Self> {
+        let g = Geometry {
+            load: check_positive("load", load)?,
+            contact_length: check_positive("contact_length", contact_length)?,
+            width: check_positive("width", width)?,
+            kx: check_positive("kx", kx)?,
+        };
+        let (pm, k) = (g.peak_pressure(), g.stiffness_ratio());
+        if !(pm.is_finite() && pm > 0.0 && k.is_finite() && k > 0.0) {
+            return Err(Error::parameter(
+                "load, contact_length, width, kx",
+                format!("values giving p_m = {pm}, k_x l/p_m = {k}"),
+                "such that p_m and k_x l/p_m are finite and > 0",
+            ));
+        }
+        Ok(g)
+    }
+
+    /// p_m = 3F_z/(2wl) (Eq. 25), Pa.
+    pub fn peak_pressure(&self) -> f64 {
+        1.5 * self.load / (self.width * self.contact_length)
+    }
+
+    /// K = k_x l/p_m: the stick stress is K S_a x p_m.
+    pub fn stiffness_ratio(&self) -> f64 {
+        self.kx * self.contact_length / self.peak_pressure()
+    }
+
+    /// Slip stiffness C_s = w l² k_x/2 (Eq. 29) = dF_x/dS at S = 0 (Eq. 37), N.
+    pub fn slip_stiffness(&self) -> f64 {
+        0.5 * self.width * self.contact_length * self.contact_length * self.kx
+    }
+
+    /// Critical adhesional slip S*_aC = 3μ_s F_z/C_s (Eq. 31) for the static coefficient μ_s at
+    /// p_m.
+    pub fn critical_adhesional_slip(&self, mu_s: f64) -> f64 {
+        3.0 * mu_s * self.load / self.slip_stiffness()
+    }
+
+    /// Critical slip S*_C = S*_aC/(1 + S*_aC) (Eq. 36): full sliding there when n = 0.
+    pub fn critical_slip(&self, mu_s: f64) -> f64 {
+        let s = self.critical_adhesional_slip(mu_s);
+        s / (1.0 + s)
+    }
+}
+
 impl BrushTire {
     /// A tire of `load` F_z (N), `contact_length` l (m), `width` w (m), tread stiffness `kx`
     /// (N/m³), kinetic coefficient `mu0` at p = p_m, static coefficient `mu_s` and load
@@ -168,18 +226,19 @@ impl BrushTire {
         mu_s: f64,
         n: f64,
     ) -> Result<Self> {
-        check_positive("load", load)?;
-        check_positive("contact_length", contact_length)?;
-        check_positive("width", width)?;
-        check_positive("kx", kx)?;
+        // the values one by one, then what follows from them (below, with μ_s): the power-law
+        // tire needs p_m, C_s and S*_aC, not the general tire's k_x l/p_m
+        let geometry = Geometry {
+            load: check_positive("load", load)?,
+            contact_length: check_positive("contact_length", contact_length)?,
+            width: check_positive("width", width)?,
+            kx: check_positive("kx", kx)?,
+        };
         check_positive("mu0", mu0)?;
         check_positive("mu_s", mu_s)?;
         check_exponent("n", n)?;
         let tire = BrushTire {
-            load,
-            contact_length,
-            width,
-            kx,
+            geometry,
             mu0,
             mu_s,
             n,
@@ -202,21 +261,25 @@ impl BrushTire {
         Ok(tire)
     }
 
+    /// The geometry and stiffness (F_z, l, w, k_x).
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
     /// Load F_z, N.
     pub fn load(&self) -> f64 {
-        self.load
+        self.geometry.load
     }
     /// Contact length l, m.
     pub fn contact_length(&self) -> f64 {
-        self.contact_length
+        self.geometry.contact_length
     }
     /// Contact width w, m.
     pub fn width(&self) -> f64 {
-        self.width
+        self.geometry.width
     }
     /// Tread stiffness per unit area k_x, N/m³.
     pub fn kx(&self) -> f64 {
-        self.kx
+        self.geometry.kx
     }
     /// Kinetic coefficient μ_0 at p = p_m.
     pub fn mu0(&self) -> f64 {
@@ -236,20 +299,19 @@ impl BrushTire {
     }
     /// Peak pressure p_m = 3F_z/(2wl) (Eq. 25), Pa.
     pub fn peak_pressure(&self) -> f64 {
-        1.5 * self.load / (self.width * self.contact_length)
+        self.geometry.peak_pressure()
     }
     /// Slip stiffness C_s = w l² k_x/2 (Eq. 29) = dF_x/dS at S = 0 (Eq. 37), N.
     pub fn slip_stiffness(&self) -> f64 {
-        0.5 * self.width * self.contact_length * self.contact_length * self.kx
+        self.geometry.slip_stiffness()
     }
     /// Critical adhesional slip S*_aC = 3μ_s F_z/C_s (Eq. 31).
     pub fn critical_adhesional_slip(&self) -> f64 {
-        3.0 * self.mu_s * self.load / self.slip_stiffness()
+        self.geometry.critical_adhesional_slip(self.mu_s)
     }
     /// Critical slip S*_C = S*_aC/(1 + S*_aC) (Eq. 36): full sliding there when n = 0.
     pub fn critical_slip(&self) -> f64 {
-        let s = self.critical_adhesional_slip();
-        s / (1.0 + s)
+        self.geometry.critical_slip(self.mu_s)
     }
     /// The force law of this tire (μ/μ_0 from the breakaway point).
     pub fn force_law(&self) -> &PowerLawForce {
@@ -292,7 +354,7 @@ impl BrushTire {
             }
         }
         let inv_sac = 1.0 / self.critical_adhesional_slip();
-        let fz = self.load;
+        let fz = self.geometry.load;
         parallel::install(|| {
             (
                 slip.par_chunks(TIRE_PAR_CHUNK),
