@@ -2263,6 +2263,8 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "gw-distribution-none": lambda: _core.gw(1.5, np.zeros(2), None),
     "readings-extra-argument": lambda: _core.readings(1),
     "named_readings-extra-argument": lambda: _core.named_readings(1),
+    "minimize_scalar-nan-bracket": lambda: _core.minimize_scalar(abs, NAN, 1.0, 1e-8),
+    "minimize_scalar-zero-xtol": lambda: _core.minimize_scalar(abs, -1.0, 1.0, 0.0),
 }
 
 

@@ -1,5 +1,6 @@
 """Type stub of the compiled module ``rubbertrac_rs._core`` (hand-written; checked in tests)."""
 
+from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
@@ -13,6 +14,11 @@ class ConvergenceError(RubbertracError): ...
 
 def set_num_threads(n: int) -> None: ...
 def get_num_threads() -> int: ...
+
+# (x, f(x)) at a minimum of f on [a, b], Brent's method (rubbertrac_core::numerics)
+def minimize_scalar(
+    f: Callable[[float], float], a: float, b: float, xtol: float
+) -> tuple[float, float]: ...
 
 # surface: height-difference correlation (Eq. 7); lags in samples
 # returns (lags or None for every lag 1..=len(cz), cz, count)

@@ -22,8 +22,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from rubbertrac_rs import _core
 from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
-from rubbertrac_rs._numerics import golden_min
 from rubbertrac_rs._validation import as_float_array
 
 __all__ = ["Kraus", "KrausFit"]
@@ -210,7 +210,7 @@ class Kraus:
         cost = np.array([[solve(a, b)[0] for b in ms] for a in lgs])
         ij = np.unravel_index(np.argmin(cost), cost.shape)
         lgc, m = float(lgs[ij[0]]), float(ms[ij[1]])
-        # Refine by coordinate-wise golden sections on shrinking intervals.
+        # Refine by coordinate-wise Brent minimisations (the core's) on shrinking intervals.
         da, dm = float(lgs[1] - lgs[0]), float(ms[1] - ms[0])
 
         def by_lgc(x: float, m: float) -> float:
@@ -220,9 +220,9 @@ class Kraus:
             return solve(lgc, x)[0]
 
         for _ in range(4):
-            lgc = golden_min(partial(by_lgc, m=m), lgc - da, lgc + da, max_iter=40)[0]
+            lgc = _core.minimize_scalar(partial(by_lgc, m=m), lgc - da, lgc + da, 1e-10)[0]
             lo_m, hi_m = max(m - dm, 0.05), min(m + dm, 5.0)
-            m = golden_min(partial(by_m, lgc=lgc), lo_m, hi_m, max_iter=40)[0]
+            m = _core.minimize_scalar(partial(by_m, lgc=lgc), lo_m, hi_m, 1e-10)[0]
             da, dm = da / 3, dm / 3
         best = (lgc, m)
         c, p = solve(*best)

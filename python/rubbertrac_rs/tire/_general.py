@@ -17,7 +17,6 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
-from rubbertrac_rs._numerics import golden_min
 from rubbertrac_rs._readings import (
     TIRE_STATIC_FIT_DECADES,
     TIRE_STATIC_LAW,
@@ -391,7 +390,7 @@ class GeneralBrushTire:
         """The maximum of μ(S), found numerically.
 
         μ is evaluated on ``points`` slips (half uniform on [0, 1], half log-spaced from
-        1e-4), and the best is refined by golden-section search on its neighbours to
+        1e-4), and the best is refined by Brent's method (the core's minimiser) on its neighbours to
         ``xtol`` in S. ``interior`` is False when the maximum is at S = 1;
         ``critical_slip`` is the first grid slip with α_a = 0, if any (None otherwise).
 
@@ -412,8 +411,8 @@ class GeneralBrushTire:
         full = np.flatnonzero(c.adhesion_ratio == 0.0)
         crit = float(grid[full[0]]) if full.size and grid[full[0]] < 1.0 else None
         lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-        x, neg = golden_min(
-            lambda s: -float(self.curve(np.array([s])).mu[0]), float(lo), float(hi), xtol=tol
+        x, neg = _core.minimize_scalar(
+            lambda s: -float(self.curve(np.array([s])).mu[0]), float(lo), float(hi), tol
         )
         cands = [(float(c.mu[i]), float(grid[i])), (-neg, x)]
         best_mu, best_s = max(cands)

@@ -8,6 +8,7 @@
 //! Minimization without Derivatives*, 1973, ch. 4; the same as SciPy's `brentq`).
 
 use crate::error::{Error, Result};
+use crate::tolerances::MINIMIZE_MAX_ITER;
 
 /// Kronrod abscissae of the 15-point rule on [−1, 1] (the positive half; QUADPACK's XGK).
 #[allow(clippy::excessive_precision)]
@@ -244,3 +245,86 @@ pub fn brent_root(
 #[cfg(test)]
 #[path = "tests/numerics.rs"]
 mod tests;
+
+/// Brent's minimisation of `f` on [a, b] (golden section with parabolic steps; R. P. Brent,
+/// *Algorithms for Minimization without Derivatives*, 1973, ch. 5). Returns the best of the
+/// interior iterate and the two end points, with its value.
+///
+/// Converges to a local minimum of a continuous `f` to within `xtol·(1 + |x|)`. The one
+/// scalar minimiser of the project: the self-affine fits, the WLF and isotherm fits, and the
+/// Python layer (through the binding's `minimize_scalar`) all use it.
+pub fn brent_minimize(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, xtol: f64) -> Result<(f64, f64)> {
+    let golden = 0.5 * (3.0 - 5f64.sqrt());
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let (fa, fb) = (f(a), f(b));
+    let ends = if fa <= fb { (a, fa) } else { (b, fb) };
+    let mut x = a + golden * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = f(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    let mut converged = false;
+    for _ in 0..MINIMIZE_MAX_ITER {
+        let xm = 0.5 * (a + b);
+        let tol1 = xtol * (1.0 + x.abs());
+        let tol2 = 2.0 * tol1;
+        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
+            converged = true;
+            break;
+        }
+        let mut golden_step = true;
+        if e.abs() > tol1 {
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let e_prev = e;
+            e = d;
+            if p.abs() < (0.5 * q * e_prev).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol1.copysign(xm - x);
+                }
+                golden_step = false;
+            }
+        }
+        if golden_step {
+            e = if x >= xm { a - x } else { b - x };
+            d = golden * e;
+        }
+        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
+        let fu = f(u);
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    if !converged {
+        return Err(Error::NoConvergence {
+            method: "Brent minimisation",
+            reason: format!("bracket [{a}, {b}] after {MINIMIZE_MAX_ITER} iterations"),
+        });
+    }
+    Ok(if ends.1 < fx { ends } else { (x, fx) })
+}

@@ -54,9 +54,11 @@ pub const DESPIKE_MAX_PASSES: usize = 5;
 /// matrix of a full row is well conditioned far beyond, but higher degrees are not detrending.
 pub const DETREND_MAX_DEGREE: usize = 32;
 
-/// Iteration cap of the Brent minimisation of the break in the self-affine fits (the bracket
-/// shrinks by at least the golden ratio every two steps, so 200 is never reached in practice).
-pub const FIT_BREAK_MAX_ITER: usize = 200;
+/// Iteration cap of [`crate::numerics::brent_minimize`], the project's one scalar minimiser (the
+/// break of the self-affine fits, the WLF and isotherm shifts, the Python layer's refinements):
+/// the bracket shrinks by at least the golden ratio every two steps, so 200 is never reached in
+/// practice.
+pub const MINIMIZE_MAX_ITER: usize = 200;
 
 /// First lag of the default range of the Eq. 8 fit, in samples: λ ≥ 3·dx. The first lags carry
 /// the sensor noise (a constant 2σ_n² on C_z, relatively largest where C_z is smallest) and the

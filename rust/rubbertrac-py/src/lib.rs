@@ -26,11 +26,49 @@ fn get_num_threads(py: Python<'_>) -> usize {
     py.detach(rubbertrac_core::parallel::num_threads)
 }
 
+/// (x, f(x)) at a minimum of the Python callable `f` on [a, b] by Brent's method to within
+/// `xtol·(1 + |x|)` (the core's one scalar minimiser). An exception raised by `f` is re-raised;
+/// a value that is not a real number is refused.
+#[pyfunction]
+fn minimize_scalar(f: &Bound<'_, PyAny>, a: f64, b: f64, xtol: f64) -> PyResult<(f64, f64)> {
+    for (name, v) in [("a", a), ("b", b)] {
+        if !v.is_finite() {
+            return Err(errors::to_py(rubbertrac_core::Error::parameter(name, v, "finite")));
+        }
+    }
+    if !(xtol.is_finite() && xtol > 0.0) {
+        return Err(errors::to_py(rubbertrac_core::Error::parameter("xtol", xtol, "finite and > 0")));
+    }
+    let mut failure: Option<PyErr> = None;
+    let r = rubbertrac_core::numerics::brent_minimize(
+        |x| {
+            if failure.is_some() {
+                return f64::NAN;
+            }
+            match f.call1((x,)).and_then(|v| v.extract::<f64>()) {
+                Ok(v) => v,
+                Err(e) => {
+                    failure = Some(e);
+                    f64::NAN
+                }
+            }
+        },
+        a,
+        b,
+        xtol,
+    );
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    r.map_err(errors::to_py)
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(minimize_scalar, m)?)?;
     surface::register(m)?;
     material::register(m)?;
     contact::register(m)?;

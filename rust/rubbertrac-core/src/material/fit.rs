@@ -393,7 +393,7 @@ pub fn fit_wlf(t: &[f64], log_at: &[f64], t_ref: f64) -> Result<LawFit> {
     let vals: Vec<f64> = grid.iter().map(|&s| sse_at(s)).collect();
     let kbest = (0..vals.len()).min_by(|&i, &j| vals[i].total_cmp(&vals[j])).unwrap_or(0);
     let (a, b) = (grid[kbest.saturating_sub(1)], grid[(kbest + 1).min(grid.len() - 1)]);
-    let (s, _) = crate::surface::fit::brent_minimize(sse_at, a, b, WLF_FIT_XTOL)?;
+    let (s, _) = crate::numerics::brent_minimize(sse_at, a, b, WLF_FIT_XTOL)?;
     let c2 = c2_min + s.exp();
     let (sse, c1) = wlf_projected(&dt, log_at, c2);
     if kbest == 0 || kbest == grid.len() - 1 {

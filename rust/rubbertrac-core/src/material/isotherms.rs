@@ -266,7 +266,7 @@ fn pair_shift(
     let (x0, x1) = ((best - h).max(lo), (best + h).min(hi));
     let f = |d: f64| mismatch(a, b, d, va, vb, c, &mut buf);
     let (d, m) = if x1 > x0 {
-        crate::surface::fit::brent_minimize(f, x0, x1, ISOTHERM_SHIFT_XTOL)?
+        crate::numerics::brent_minimize(f, x0, x1, ISOTHERM_SHIFT_XTOL)?
     } else {
         (best, best_m)
     };

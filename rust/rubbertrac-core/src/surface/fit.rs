@@ -48,12 +48,13 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{check_positive, Error, Result};
+use crate::numerics::brent_minimize;
 use crate::surface::synth::{flat_power_law_hdc, TailIntegral};
 #[cfg(doc)]
 use crate::surface::synth::{SelfAffineSpectrum, SpectrumModel};
 use crate::tolerances::{
-    FIT_BREAK_MAX_ITER, FIT_BREAK_XTOL, FIT_EQ9_D_MARGIN, FIT_EQ9_FD_STEP, FIT_EQ9_LM_MU0, FIT_EQ9_LM_MU_MAX,
-    FIT_EQ9_LM_MU_MIN, FIT_EQ9_MAX_ITER, FIT_EQ9_START_D_SHIFT, FIT_EQ9_START_XI_PAR_FACTOR, FIT_EQ9_XTOL,
+    FIT_BREAK_XTOL, FIT_EQ9_D_MARGIN, FIT_EQ9_FD_STEP, FIT_EQ9_LM_MU0, FIT_EQ9_LM_MU_MAX, FIT_EQ9_LM_MU_MIN,
+    FIT_EQ9_MAX_ITER, FIT_EQ9_START_D_SHIFT, FIT_EQ9_START_XI_PAR_FACTOR, FIT_EQ9_XTOL,
     FIT_HDC_FIRST_LAG_SAMPLES, FIT_HDC_MAX_LAG_FRACTION, FIT_HDC_MIN_CZ, FIT_MIN_SEGMENT_POINTS,
     FIT_MIN_SLOPE_SIGNIFICANCE, FIT_POINTS_PER_DECADE, FIT_PSD_MIN_BIN_VALUES, FIT_RANGE_SLACK,
 };
@@ -347,87 +348,6 @@ pub fn fit_broken_line(x: &[f64], y: &[f64], w: &[f64], plateau: Plateau) -> Res
         rms_residual,
         break_at,
     })
-}
-
-/// Brent's minimisation of `f` on [a, b] (golden section with parabolic steps; R. P. Brent,
-/// *Algorithms for Minimization without Derivatives*, 1973, ch. 5). Returns the best of the
-/// interior iterate and the two end points, with its value.
-///
-/// Converges to a local minimum of a continuous `f` to within `xtol·(1 + |x|)`.
-pub(crate) fn brent_minimize(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, xtol: f64) -> Result<(f64, f64)> {
-    let golden = 0.5 * (3.0 - 5f64.sqrt());
-    let (mut a, mut b) = (a.min(b), a.max(b));
-    let (fa, fb) = (f(a), f(b));
-    let ends = if fa <= fb { (a, fa) } else { (b, fb) };
-    let mut x = a + golden * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = f(x);
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e) = (0.0f64, 0.0f64);
-    let mut converged = false;
-    for _ in 0..FIT_BREAK_MAX_ITER {
-        let xm = 0.5 * (a + b);
-        let tol1 = xtol * (1.0 + x.abs());
-        let tol2 = 2.0 * tol1;
-        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
-            converged = true;
-            break;
-        }
-        let mut golden_step = true;
-        if e.abs() > tol1 {
-            let r = (x - w) * (fx - fv);
-            let mut q = (x - v) * (fx - fw);
-            let mut p = (x - v) * q - (x - w) * r;
-            q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
-            } else {
-                q = -q;
-            }
-            let e_prev = e;
-            e = d;
-            if p.abs() < (0.5 * q * e_prev).abs() && p > q * (a - x) && p < q * (b - x) {
-                d = p / q;
-                let u = x + d;
-                if u - a < tol2 || b - u < tol2 {
-                    d = tol1.copysign(xm - x);
-                }
-                golden_step = false;
-            }
-        }
-        if golden_step {
-            e = if x >= xm { a - x } else { b - x };
-            d = golden * e;
-        }
-        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
-        let fu = f(u);
-        if fu <= fx {
-            if u >= x {
-                a = x;
-            } else {
-                b = x;
-            }
-            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv, w, fw) = (w, fw, u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
-    }
-    if !converged {
-        return Err(Error::NoConvergence {
-            method: "Brent minimisation of the break",
-            reason: format!("bracket [{a}, {b}] after {FIT_BREAK_MAX_ITER} iterations"),
-        });
-    }
-    Ok(if ends.1 < fx { ends } else { (x, fx) })
 }
 
 /// D, ξ⊥, ξ∥ with standard errors, from [`fit_hdc`] or [`fit_psd`].
