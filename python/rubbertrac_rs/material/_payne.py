@@ -148,7 +148,7 @@ class Kraus:
 
         For fixed (γ_c, m) both equations are linear in their moduli (G′_0, G′_∞ and
         G″_∞, G″_max), solved by least squares in relative residuals; (log γ_c, m) is found
-        by a grid search refined by nested golden-section steps. Moduli may be in any unit
+        by a grid search refined by nested Brent minimisations. Moduli may be in any unit
         (only ratios are kept).
 
         Parameters
