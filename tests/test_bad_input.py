@@ -2309,7 +2309,7 @@ def test_every_core_function_is_called_with_bad_input() -> None:
         n.split("-")[0] for n in CORE_SCALAR_CASES
     }
     # no arguments, nothing to refuse
-    argless = {"get_num_threads", "named_readings", "flash_defaults"}
+    argless = {"get_num_threads", "named_readings", "flash_defaults", "limits"}
     assert functions - argless <= covered, sorted(functions - covered)
 
 

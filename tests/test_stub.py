@@ -56,3 +56,23 @@ def test_every_public_name_of_the_submodules_is_exported_at_top_level() -> None:
         assert not missing, f"{mod.__name__}: {missing}"
         for name in mod.__all__:
             assert getattr(rubbertrac_rs, name) is getattr(mod, name)
+
+
+def test_the_python_layer_declares_no_default_of_its_own_but_reads_the_cores() -> None:
+    # the despike and PSD defaults, the height limit and the thread cap live in the core
+    import inspect
+
+    import rubbertrac_rs as rt
+    from rubbertrac_rs import _core, _threads, _validation
+
+    lim = dict(_core.limits())
+    d = inspect.signature(rt.despike).parameters
+    assert d["window"].default == lim["despike_window"] == 401
+    assert d["threshold"].default == lim["despike_threshold"]
+    assert d["floor"].default == lim["despike_floor"]
+    assert d["max_passes"].default == lim["despike_max_passes"]
+    p = inspect.signature(rt.power_spectrum).parameters
+    assert p["max_gap"].default == lim["psd_max_gap"]
+    assert p["max_bridged_fraction"].default == lim["psd_max_bridged_fraction"]
+    assert _validation.MAX_ABS_HEIGHT == lim["max_abs_height"]
+    assert _threads.MAX_THREADS == lim["max_threads"]

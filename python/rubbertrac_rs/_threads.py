@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._validation import positive_int
+from rubbertrac_rs._validation import CORE_LIMITS, positive_int
 
 __all__ = ["get_num_threads", "set_num_threads", "MAX_THREADS"]
 
-#: Largest thread count accepted (the core refuses more).
-MAX_THREADS = 4096
+#: Largest thread count accepted (the core's ``parallel::MAX_THREADS``).
+MAX_THREADS = int(CORE_LIMITS["max_threads"])
 
 
 def set_num_threads(num_threads: int) -> None:

@@ -13,14 +13,19 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 
 __all__ = ["as_float_array", "as_profiles", "positive", "finite", "positive_int", "MAX_ABS_HEIGHT"]
 
-#: Largest admissible |height| in metres. Sums of squares of up to 10⁸ heights must not
-#: overflow float64 (≈1.8e308), and no physical surface has heights near 1e100 m: larger values
-#: are refused rather than turned into inf or a silently wrong C_z.
-MAX_ABS_HEIGHT = 1e100
+#: The defaults and limits the core owns (``rubbertrac_core``: tolerances.rs, error.rs,
+#: parallel.rs), read once: the Python layer declares none of its own.
+CORE_LIMITS: dict[str, float] = dict(_core.limits())
+
+#: Largest admissible |height| in metres (the core's ``MAX_ABS_HEIGHT``). Sums of squares of up
+#: to 10⁸ heights must not overflow float64 (≈1.8e308), and no physical surface has heights near
+#: 1e100 m: larger values are refused rather than turned into inf or a silently wrong C_z.
+MAX_ABS_HEIGHT = CORE_LIMITS["max_abs_height"]
 
 
 def as_float_array(

@@ -11,15 +11,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs._validation import as_profiles, finite, positive, positive_int
+from rubbertrac_rs._validation import CORE_LIMITS, as_profiles, finite, positive, positive_int
 
 __all__ = ["Despiked", "despike", "detrend"]
 
-#: Defaults of :func:`despike` (the same constants as ``rubbertrac_core::tolerances``).
-DESPIKE_WINDOW = 401
-DESPIKE_THRESHOLD = 6.0
-DESPIKE_FLOOR = 0.5
-DESPIKE_MAX_PASSES = 5
+#: Defaults of :func:`despike`, read from the core (``rubbertrac_core::tolerances``).
+DESPIKE_WINDOW = int(CORE_LIMITS["despike_window"])
+DESPIKE_THRESHOLD = CORE_LIMITS["despike_threshold"]
+DESPIKE_FLOOR = CORE_LIMITS["despike_floor"]
+DESPIKE_MAX_PASSES = int(CORE_LIMITS["despike_max_passes"])
 
 
 def detrend(

@@ -10,9 +10,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs._validation import as_profiles, finite, positive, positive_int
+from rubbertrac_rs._validation import CORE_LIMITS, as_profiles, finite, positive, positive_int
 
 __all__ = ["PowerSpectrum", "power_spectrum"]
+
+#: Defaults of :func:`power_spectrum`, read from the core (``rubbertrac_core::tolerances``):
+#: the longest dropout run bridged (samples) and the largest bridged fraction.
+PSD_MAX_GAP = int(CORE_LIMITS["psd_max_gap"])
+PSD_MAX_BRIDGED_FRACTION = CORE_LIMITS["psd_max_bridged_fraction"]
 
 _WINDOWS = ("boxcar", "hann", "hamming", "blackman")
 _DETRENDS = {
@@ -93,8 +98,8 @@ def power_spectrum(
     detrend: Literal["none", "mean", "linear"] | None = "mean",
     nperseg: int | None = None,
     noverlap: int | None = None,
-    max_gap: int = 8,
-    max_bridged_fraction: float = 0.1,
+    max_gap: int = PSD_MAX_GAP,
+    max_bridged_fraction: float = PSD_MAX_BRIDGED_FRACTION,
 ) -> PowerSpectrum:
     r"""One-sided PSD of a profile or of the rows of a scan, Parseval-normalised.
 

@@ -9,6 +9,10 @@ use std::sync::{Arc, RwLock};
 
 use crate::error::{Error, Result};
 
+/// The largest thread count [`set_num_threads`] accepts (the Python layer reads it from
+/// `_core.limits()`).
+pub const MAX_THREADS: usize = 4096;
+
 static POOL: RwLock<Option<Arc<rayon::ThreadPool>>> = RwLock::new(None);
 
 fn default_threads() -> usize {
@@ -66,8 +70,8 @@ fn pool() -> Arc<rayon::ThreadPool> {
 /// Kernels already running keep the pool they started on.
 pub fn set_num_threads(n: usize) -> Result<()> {
     let n = if n == 0 { default_threads() } else { n };
-    if n > 4096 {
-        return Err(Error::parameter("num_threads", n, "between 0 and 4096"));
+    if n > MAX_THREADS {
+        return Err(Error::parameter("num_threads", n, "between 0 and 4096 (MAX_THREADS)"));
     }
     let p = build(n)?;
     let mut guard = POOL.write().unwrap_or_else(|poisoned| poisoned.into_inner());

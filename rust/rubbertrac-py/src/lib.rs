@@ -63,12 +63,30 @@ fn minimize_scalar(f: &Bound<'_, PyAny>, a: f64, b: f64, xtol: f64) -> PyResult<
     r.map_err(errors::to_py)
 }
 
+/// The defaults and limits the core owns, by name, for the Python layer (which declares none
+/// of its own): the largest |height|, the thread cap, the despike and PSD defaults.
+#[pyfunction]
+fn limits() -> Vec<(&'static str, f64)> {
+    use rubbertrac_core::tolerances as t;
+    vec![
+        ("max_abs_height", rubbertrac_core::error::MAX_ABS_HEIGHT),
+        ("max_threads", rubbertrac_core::parallel::MAX_THREADS as f64),
+        ("despike_window", t::DESPIKE_WINDOW as f64),
+        ("despike_threshold", t::DESPIKE_THRESHOLD),
+        ("despike_floor", t::DESPIKE_FLOOR),
+        ("despike_max_passes", t::DESPIKE_MAX_PASSES as f64),
+        ("psd_max_gap", t::PSD_DEFAULT_MAX_GAP as f64),
+        ("psd_max_bridged_fraction", t::PSD_DEFAULT_MAX_BRIDGED_FRACTION),
+    ]
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(minimize_scalar, m)?)?;
+    m.add_function(wrap_pyfunction!(limits, m)?)?;
     surface::register(m)?;
     material::register(m)?;
     contact::register(m)?;
