@@ -2056,6 +2056,18 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     "fit_broken_line.w": (lambda a: _core.fit_broken_line(_X, _Y, a, True), np.ones(20)),
     "spectrum_hdc": (lambda a: _core.spectrum_hdc(2.3, 1e-3, 4e-3, a, "eq9"), _CZ_LAG),
     "gw": (lambda a: _core.gw(1.5, a, _G._kernel), np.linspace(-2, 2, 9)),
+    "tread_deformation.mu_c": (
+        lambda a: _core.tread_deformation(
+            _TABLE_KERNEL, [a] + [np.array([1.0])] * 4 + [np.array([0.0])]
+        ),
+        np.array([0.5, 1.0]),
+    ),
+    "tread_deformation.omega": (
+        lambda a: _core.tread_deformation(
+            _TABLE_KERNEL, [np.array([1.0])] * 4 + [a, np.array([0.0])]
+        ),
+        np.array([10.0, 100.0]),
+    ),
     "nnls.a": (lambda a: _core.nnls(a, _NNLS_B), _NNLS_A),
     "nnls.b": (lambda a: _core.nnls(_NNLS_A, a), _NNLS_B),
     "fit_wlf.temperature": (lambda a: _core.fit_wlf(a, _FL, 20.0), _FT),

@@ -226,6 +226,12 @@ class FlashKernel:
     # ((k, rho c) of the rubber, (k, rho c) of the road)
     def bodies(self) -> tuple[tuple[float, float], tuple[float, float]]: ...
 
+# Eqs. 2–6 (rubbertrac_core::friction::tread): points = (mu_c, pressure, tread_height,
+# footprint_length, omega, T), each of the common length or 1
+def tread_deformation(
+    material: MasterCurveKernel, points: list[NDArray[np.float64]]
+) -> dict[str, NDArray[np.float64] | NDArray[np.bool_]]: ...
+
 class FrictionKernel:
     # track = (D, xi_perp, xi_par, sigma, summit_scale, summit_shift); tau_kind "constant"
     # ([tau]) | "table" ([v..., tau...]) | "per_point" ([]); prefactor a name or None

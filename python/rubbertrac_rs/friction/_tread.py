@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.material._shift import as_points
@@ -96,24 +97,17 @@ def tread_deformation_friction(
         raise InvalidParameterError(
             f"material must be a MasterCurve, got {type(material).__name__}"
         )
-    mc = as_points("mu_c", mu_c)
-    p = as_points("pressure", pressure)
-    h = as_points("tread_height", tread_height)
-    length = as_points("footprint_length", footprint_length)
-    for name, a, lo_ok in (
-        ("mu_c", mc, True),
-        ("pressure", p, False),
-        ("tread_height", h, False),
-        ("footprint_length", length, False),
-    ):
-        ok = np.isfinite(a) & ((a >= 0) if lo_ok else (a > 0))
-        if not np.all(ok):
-            i = np.unravel_index(int(np.argmax(~ok)), a.shape) if a.ndim else ()
-            want = ">= 0" if lo_ok else "> 0"
-            raise InvalidDataError(f"{name}: value {a[i]} must be finite and {want}")
-    w, t = as_points("omega", omega), as_points("T", T)
+    named = (
+        ("mu_c", mu_c),
+        ("pressure", pressure),
+        ("tread_height", tread_height),
+        ("footprint_length", footprint_length),
+        ("omega", omega),
+        ("T", T),
+    )
+    arrays = [as_points(name, a) for name, a in named]
     try:
-        shape = np.broadcast_shapes(mc.shape, p.shape, h.shape, length.shape, w.shape, t.shape)
+        shape = np.broadcast_shapes(*(a.shape for a in arrays))
     except ValueError:
         raise InvalidDataError(
             "mu_c, pressure, tread_height, footprint_length, omega and T do not broadcast together"
@@ -121,15 +115,13 @@ def tread_deformation_friction(
     if math.prod(shape) == 0:
         e = np.empty(shape)
         return TreadDeformation(e, e.copy(), e.copy(), e.copy(), np.zeros(shape, bool))
-    v = material.evaluate(w, t, quantities=("modulus", "loss_compliance"))
-    assert v.modulus is not None and v.loss_compliance is not None
-    j2 = np.broadcast_to(v.loss_compliance, shape)
-    mu_d = np.pi * p * h * mc**2 * j2 / length
-    gamma0 = mc * p / v.modulus
-    return TreadDeformation(
-        mu_d=np.asarray(np.broadcast_to(mu_d, shape))[()],
-        mu=np.asarray(np.broadcast_to(mc + mu_d, shape))[()],
-        strain_amplitude=np.asarray(np.broadcast_to(gamma0, shape))[()],
-        loss_compliance=np.asarray(j2)[()],
-        extrapolated=np.asarray(np.broadcast_to(v.extrapolated, shape))[()],
-    )
+    # Eqs. 2–6 and their checks live in the core (rubbertrac_core::friction::tread)
+    flat = [
+        a.reshape(1)
+        if a.size == 1
+        else np.ascontiguousarray(np.broadcast_to(a, shape), dtype=np.float64).reshape(-1)
+        for a in arrays
+    ]
+    out = _core.tread_deformation(material._kernel, flat)
+    fields = {k: np.asarray(v).reshape(shape)[()] for k, v in out.items()}
+    return TreadDeformation(**fields)

@@ -320,6 +320,40 @@ impl FrictionKernel {
     }
 }
 
+/// Eqs. 2–6 at broadcast points: `points` = (mu_c, pressure, tread_height, footprint_length,
+/// omega, T), each of the common length or 1; a dict of mu_d, mu, strain_amplitude,
+/// loss_compliance and extrapolated.
+#[pyfunction]
+fn tread_deformation<'py>(
+    py: Python<'py>,
+    material: PyRef<'py, MasterCurveKernel>,
+    points: [PyReadonlyArray1<'py, f64>; 6],
+) -> PyResult<Bound<'py, PyDict>> {
+    let [mu_c, pressure, tread_height, footprint_length, omega, temperature] = &points;
+    let (mc, p, h, l) = (
+        slice1("mu_c", mu_c)?,
+        slice1("pressure", pressure)?,
+        slice1("tread_height", tread_height)?,
+        slice1("footprint_length", footprint_length)?,
+    );
+    let (w, t) = (slice1("omega", omega)?, slice1("T", temperature)?);
+    let curve = material.curve();
+    let r = py
+        .detach(|| rubbertrac_core::friction::tread::tread_deformation(curve, mc, p, h, l, w, t))
+        .map_err(to_py)?;
+    let d = PyDict::new(py);
+    for (name, col) in [
+        ("mu_d", r.mu_d),
+        ("mu", r.mu),
+        ("strain_amplitude", r.strain_amplitude),
+        ("loss_compliance", r.loss_compliance),
+    ] {
+        d.set_item(name, col.into_pyarray(py))?;
+    }
+    d.set_item("extrapolated", r.extrapolated.into_pyarray(py))?;
+    Ok(d)
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<HeightDistributionKernel>()?;
     m.add_class::<FrictionKernel>()?;
@@ -328,5 +362,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(gw, m)?)?;
     m.add_function(wrap_pyfunction!(readings, m)?)?;
     m.add_function(wrap_pyfunction!(named_readings, m)?)?;
+    m.add_function(wrap_pyfunction!(tread_deformation, m)?)?;
     Ok(())
 }
