@@ -2134,6 +2134,10 @@ def _same(a: Any, b: Any) -> bool:
     differently; a misread array differs at order 1)."""
     if isinstance(a, tuple | list):
         return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if type(a).__module__ == "rubbertrac_rs._core" and not isinstance(a, np.ndarray):
+        # a result object of the binding: its public attributes
+        names = [n for n in dir(a) if not n.startswith("_") and not callable(getattr(a, n))]
+        return type(a) is type(b) and all(_same(getattr(a, n), getattr(b, n)) for n in names)
     if isinstance(a, float | np.ndarray) or isinstance(b, np.ndarray):
         x, y = np.asarray(a), np.asarray(b)
         if x.dtype.kind == "f" or y.dtype.kind == "f":

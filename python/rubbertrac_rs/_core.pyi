@@ -54,22 +54,41 @@ def psd_welch(
     max_bridged_fraction: float,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], int, int, int]: ...
 
-# surface: self-affine fits (Eqs. 8–9) and synthesis (rubbertrac_core::surface::{fit, synth});
-# the fits return (D, xi_perp, xi_par, D_err, xi_perp_err, xi_par_err, (lo, hi) in m, n_points,
-# rms_log_residual)
+# surface: self-affine fits (Eqs. 8–9) and synthesis (rubbertrac_core::surface::{fit, synth})
+class SelfAffineFitResult:
+    # a fit by name (lengths in m; lag_range: the lags, or 1/f of a PSD fit)
+    @property
+    def d(self) -> float: ...
+    @property
+    def xi_perp(self) -> float: ...
+    @property
+    def xi_par(self) -> float: ...
+    @property
+    def d_err(self) -> float: ...
+    @property
+    def xi_perp_err(self) -> float: ...
+    @property
+    def xi_par_err(self) -> float: ...
+    @property
+    def lag_range(self) -> tuple[float, float]: ...
+    @property
+    def n_points(self) -> int: ...
+    @property
+    def rms_log_residual(self) -> float: ...
+
 def fit_hdc(
     lag: NDArray[np.float64],
     cz: NDArray[np.float64],
     count: NDArray[np.uint64],
     dx: float,
     lag_range: tuple[float, float] | None = None,
-    model: str = "eq8",
-) -> tuple[float, float, float, float, float, float, tuple[float, float], int, float]: ...
+    model: Literal["eq8", "eq9"] = "eq8",
+) -> SelfAffineFitResult: ...
 def fit_psd(
     f: NDArray[np.float64],
     psd: NDArray[np.float64],
     f_range: tuple[float, float] | None = None,
-) -> tuple[float, float, float, float, float, float, tuple[float, float], int, float]: ...
+) -> SelfAffineFitResult: ...
 
 # (c, b, x_break, covariance of (c, b, x_break), n_flat, rms_residual, "interior"|"low"|"high")
 def fit_broken_line(

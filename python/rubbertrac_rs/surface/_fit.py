@@ -18,10 +18,10 @@ __all__ = ["SelfAffine", "fit_self_affine", "fit_self_affine_psd"]
 _HDC_MODELS = ("eq8", "eq9")
 
 
-def _hdc_model(model: Any) -> str:
+def _hdc_model(model: Any) -> Literal["eq8", "eq9"]:
     if not isinstance(model, str) or model not in _HDC_MODELS:
         raise InvalidParameterError(f"model must be 'eq8' or 'eq9', got {model!r}")
-    return model
+    return "eq8" if model == "eq8" else "eq9"
 
 
 @dataclass(frozen=True)
@@ -218,18 +218,18 @@ def _range(name: str, value: Any) -> tuple[float, float] | None:
     return lo, hi
 
 
-def _result(t: tuple[Any, ...], method: str, model: str = "eq8") -> SelfAffine:
-    d, xp, xl, de, xpe, xle, rng, n, rms = t
+def _result(r: _core.SelfAffineFitResult, method: str, model: str = "eq8") -> SelfAffine:
+    lo, hi = r.lag_range
     return SelfAffine(
-        D=d,
-        xi_perp=xp,
-        xi_par=xl,
-        D_err=de,
-        xi_perp_err=xpe,
-        xi_par_err=xle,
-        lag_range=(float(rng[0]), float(rng[1])),
-        n_points=int(n),
-        rms_log_residual=rms,
+        D=r.d,
+        xi_perp=r.xi_perp,
+        xi_par=r.xi_par,
+        D_err=r.d_err,
+        xi_perp_err=r.xi_perp_err,
+        xi_par_err=r.xi_par_err,
+        lag_range=(float(lo), float(hi)),
+        n_points=int(r.n_points),
+        rms_log_residual=r.rms_log_residual,
         method=method,
         model=model,
     )

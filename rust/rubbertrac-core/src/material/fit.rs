@@ -40,6 +40,25 @@ pub struct Nnls {
 /// below rounding of the largest discarded).
 fn passive_solve(a: &DMatrix<f64>, b: &DVector<f64>, cols: &[usize]) -> Result<DVector<f64>> {
     let ap = a.select_columns(cols.iter());
+    let k = cols.len();
+    // Householder QR where the passive columns have full rank: accurate to ~cond·ε. (nalgebra's
+    // SVD solve was measured 1e-4 relative off numpy.linalg.lstsq on a 7 × 4 problem of
+    // condition 1.1e4 with column scales 1e-2 … 1e2.) The SVD handles rank-deficient sets.
+    if ap.nrows() >= k {
+        let qr = ap.clone().qr();
+        let r = qr.r();
+        let diag: Vec<f64> = (0..k).map(|i| r[(i, i)].abs()).collect();
+        let dmax = diag.iter().copied().fold(0.0, f64::max);
+        let floor = dmax * f64::EPSILON * (a.nrows().max(a.ncols()) as f64) * 1e3;
+        if diag.iter().all(|&d| d > floor) {
+            let qtb = qr.q().tr_mul(b);
+            if let Some(x) = r.solve_upper_triangular(&qtb.rows(0, k).into_owned()) {
+                if x.iter().all(|v| v.is_finite()) {
+                    return Ok(x);
+                }
+            }
+        }
+    }
     let svd = ap.svd(true, true);
     let smax = svd.singular_values.max();
     let eps = smax * f64::EPSILON * (a.nrows().max(a.ncols()) as f64);

@@ -200,6 +200,18 @@ pub fn histogram(z: Profiles, bins: usize, range: Option<(f64, f64)>) -> Result<
             }
         };
         let step = (hi - lo) / bins as f64;
+        // a bin narrower than the smallest normal double (heights of order 1e-308 m, or a
+        // range that splits into subnormal bins) has no density a float can hold
+        if !(step.is_normal() && (1.0 / step).is_finite()) {
+            return Err(Error::insufficient(
+                "z",
+                format!(
+                    "the heights span {:e} m over {bins} bins: bins of {step:e} m have no finite \
+                     density (heights are in metres)",
+                    hi - lo
+                ),
+            ));
+        }
         let mut edges: Vec<f64> = (0..=bins).map(|i| i as f64 * step + lo).collect();
         edges[bins] = hi;
         let denom = hi - lo;

@@ -10,11 +10,44 @@ use rubbertrac_core::surface::synth::{self, SelfAffineSpectrum, SpectrumModel, T
 use crate::arrays::slice1;
 use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
 
-/// (D, xi_perp, xi_par, D_err, xi_perp_err, xi_par_err, (lo, hi), n_points, rms_log_residual).
-type FitTuple = (f64, f64, f64, f64, f64, f64, (f64, f64), usize, f64);
+/// A self-affine fit (Eq. 8, Eq. 9 of C_z, or Eq. 9 of the PSD) by name: the descriptors and
+/// their standard errors, the range fitted, the points and the rms log residual.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct SelfAffineFitResult {
+    /// D.
+    d: f64,
+    /// ξ⊥ (m).
+    xi_perp: f64,
+    /// ξ∥ (m).
+    xi_par: f64,
+    /// Standard error of D.
+    d_err: f64,
+    /// Standard error of ξ⊥ (m).
+    xi_perp_err: f64,
+    /// Standard error of ξ∥ (m).
+    xi_par_err: f64,
+    /// (first, last) lag fitted (m), or the wavelengths 1/f of a PSD fit.
+    lag_range: (f64, f64),
+    /// Points fitted.
+    n_points: usize,
+    /// rms of the log residuals.
+    rms_log_residual: f64,
+}
 
-fn fit_tuple(f: SelfAffineFit) -> FitTuple {
-    (f.d, f.xi_perp, f.xi_par, f.d_err, f.xi_perp_err, f.xi_par_err, f.range, f.n_points, f.rms_log_residual)
+impl From<SelfAffineFit> for SelfAffineFitResult {
+    fn from(f: SelfAffineFit) -> Self {
+        SelfAffineFitResult {
+            d: f.d,
+            xi_perp: f.xi_perp,
+            xi_par: f.xi_par,
+            d_err: f.d_err,
+            xi_perp_err: f.xi_perp_err,
+            xi_par_err: f.xi_par_err,
+            lag_range: f.range,
+            n_points: f.n_points,
+            rms_log_residual: f.rms_log_residual,
+        }
+    }
 }
 
 /// Fit of a C_z by Eq. 8 (`model="eq8"`) or the C_z implied by Eq. 9 (`"eq9"`): lag (m), cz (m²,
@@ -29,7 +62,7 @@ fn fit_hdc<'py>(
     dx: f64,
     lag_range: Option<(f64, f64)>,
     model: &str,
-) -> PyResult<FitTuple> {
+) -> PyResult<SelfAffineFitResult> {
     let model = match model {
         "eq8" => HdcModel::Eq8,
         "eq9" => HdcModel::Eq9,
@@ -44,7 +77,7 @@ fn fit_hdc<'py>(
         .as_slice()
         .map_err(|_| InvalidDataError::new_err("count: array must be C-contiguous uint64"))?;
     let fit = py.detach(|| fit::fit_hdc_model(lag, cz, count, dx, lag_range, model)).map_err(to_py)?;
-    Ok(fit_tuple(fit))
+    Ok(fit.into())
 }
 
 /// I_β(a) = ∫₁^∞ u^(−β)(1 − cos au) du by `method` "auto", "series" (a ≤ 20) or "contour".
@@ -89,10 +122,10 @@ fn fit_psd<'py>(
     f: PyReadonlyArray1<'py, f64>,
     psd: PyReadonlyArray1<'py, f64>,
     f_range: Option<(f64, f64)>,
-) -> PyResult<FitTuple> {
+) -> PyResult<SelfAffineFitResult> {
     let (f, s) = (slice1("f", &f)?, slice1("psd", &psd)?);
     let fit = py.detach(|| fit::fit_psd(f, s, f_range)).map_err(to_py)?;
-    Ok(fit_tuple(fit))
+    Ok(fit.into())
 }
 
 /// (c, b, x_break, covariance, n_flat, rms_residual, break_at).
@@ -176,6 +209,7 @@ fn synth_corner(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<(f64
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<SelfAffineFitResult>()?;
     m.add_function(wrap_pyfunction!(fit_hdc, m)?)?;
     m.add_function(wrap_pyfunction!(fit_psd, m)?)?;
     m.add_function(wrap_pyfunction!(fit_broken_line, m)?)?;
