@@ -282,22 +282,32 @@ def nnls(
     a: NDArray[np.float64], b: NDArray[np.float64]
 ) -> tuple[NDArray[np.float64], float, int]: ...
 
-# (g_inf, g_i, tau_i, tau grid, rms G', max G', rms G'', max G'', NNLS passes, points) of a
-# table curve
+# a Prony series fitted to a table curve, by name (Pa, s)
+class PronyFitResult:
+    @property
+    def g_inf(self) -> float: ...
+    @property
+    def g(self) -> NDArray[np.float64]: ...
+    @property
+    def tau(self) -> NDArray[np.float64]: ...
+    @property
+    def tau_grid(self) -> NDArray[np.float64]: ...
+    @property
+    def rms_storage(self) -> float: ...
+    @property
+    def max_storage(self) -> float: ...
+    @property
+    def rms_loss(self) -> float: ...
+    @property
+    def max_loss(self) -> float: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def n_points(self) -> int: ...
+
 def fit_prony_table(
     curve: MasterCurveKernel, terms_per_decade: float | None = None, loss_weight: float = 1.0
-) -> tuple[
-    float,
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    float,
-    float,
-    float,
-    float,
-    int,
-    int,
-]: ...
+) -> PronyFitResult: ...
 
 # ([c1, c2], [stderr c1, stderr c2], residuals, rms)
 def fit_wlf(

@@ -168,11 +168,27 @@ def fit_prony(
         if n < 3:
             raise InsufficientDataError(f"frequency: {n} points; a Prony fit needs at least 3")
         tr, s = curve.t_ref, as_shift(shift)
-    g_inf, g, tau, grid, rs, ms, rl, ml, it, n = _core.fit_prony_table(curve._kernel, tpd, lw)
-    out = cls.from_prony(g_inf, g, tau, t_ref=tr, shift=s)
+    r = _core.fit_prony_table(curve._kernel, tpd, lw)
+    g, tau, grid = r.g, r.tau, r.tau_grid
+    out = cls.from_prony(r.g_inf, g, tau, t_ref=tr, shift=s)
     for a in (g, tau, grid):
         a.flags.writeable = False
-    out._set(fit=PronyFit(g_inf, g, tau, grid, tpd, lw, rs, ms, rl, ml, n, it))
+    out._set(
+        fit=PronyFit(
+            r.g_inf,
+            g,
+            tau,
+            grid,
+            tpd,
+            lw,
+            r.rms_storage,
+            r.max_storage,
+            r.rms_loss,
+            r.max_loss,
+            r.n_points,
+            r.iterations,
+        )
+    )
     return out
 
 

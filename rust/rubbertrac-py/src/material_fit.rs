@@ -16,8 +16,31 @@ use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
 use crate::material::{MasterCurveKernel, ShiftFunction};
 
 type Array<'py> = Bound<'py, PyArray1<f64>>;
-/// (g_inf, g_i, tau_i, tau grid, rms G′, max G′, rms G″, max G″, NNLS passes, points).
-type PronyTuple<'py> = (f64, Array<'py>, Array<'py>, Array<'py>, f64, f64, f64, f64, usize, usize);
+/// A Prony series fitted by NNLS, by name: the series, the candidate relaxation times, the
+/// relative errors of G′ and G″ over the fitted points, the NNLS passes and the points.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct PronyFitResult {
+    /// G∞, Pa.
+    g_inf: f64,
+    /// g_i > 0, Pa.
+    g: Py<PyArray1<f64>>,
+    /// τ_i, s.
+    tau: Py<PyArray1<f64>>,
+    /// The candidate relaxation times, s.
+    tau_grid: Py<PyArray1<f64>>,
+    /// rms relative error of G′.
+    rms_storage: f64,
+    /// Largest relative error of G′.
+    max_storage: f64,
+    /// rms relative error of G″.
+    rms_loss: f64,
+    /// Largest relative error of G″.
+    max_loss: f64,
+    /// NNLS passes.
+    iterations: usize,
+    /// Frequencies fitted.
+    n_points: usize,
+}
 /// (parameters, standard errors, residuals, rms).
 type LawTuple<'py> = (Vec<f64>, Vec<f64>, Array<'py>, f64);
 /// (T, counts, log_at, log_bt, mismatch, overlap, anchor, omega, storage, loss, merged).
@@ -61,24 +84,24 @@ fn fit_prony_table<'py>(
     curve: PyRef<'py, MasterCurveKernel>,
     terms_per_decade: Option<f64>,
     loss_weight: f64,
-) -> PyResult<PronyTuple<'py>> {
+) -> PyResult<PronyFitResult> {
     let Source::Table(t) = curve.inner.source() else {
         return Err(InvalidParameterError::new_err("curve: a table master curve is required"));
     };
     let tpd = terms_per_decade.unwrap_or(PRONY_FIT_TERMS_PER_DECADE);
     let f = py.detach(|| fit::fit_prony_table(t, tpd, loss_weight)).map_err(to_py)?;
-    Ok((
-        f.prony.g_inf(),
-        f.prony.g().to_vec().into_pyarray(py),
-        f.prony.tau().to_vec().into_pyarray(py),
-        f.tau_grid.into_pyarray(py),
-        f.rms_storage,
-        f.max_storage,
-        f.rms_loss,
-        f.max_loss,
-        f.iterations,
-        f.n_points,
-    ))
+    Ok(PronyFitResult {
+        g_inf: f.prony.g_inf(),
+        g: f.prony.g().to_vec().into_pyarray(py).unbind(),
+        tau: f.prony.tau().to_vec().into_pyarray(py).unbind(),
+        tau_grid: f.tau_grid.into_pyarray(py).unbind(),
+        rms_storage: f.rms_storage,
+        max_storage: f.max_storage,
+        rms_loss: f.rms_loss,
+        max_loss: f.max_loss,
+        iterations: f.iterations,
+        n_points: f.n_points,
+    })
 }
 
 /// A shift law fitted by `fit` (the core's fit_wlf or fit_arrhenius), GIL released.
@@ -181,6 +204,7 @@ fn shift_isotherms<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nnls, m)?)?;
+    m.add_class::<PronyFitResult>()?;
     m.add_function(wrap_pyfunction!(fit_prony_table, m)?)?;
     m.add_function(wrap_pyfunction!(fit_wlf, m)?)?;
     m.add_function(wrap_pyfunction!(fit_arrhenius, m)?)?;
