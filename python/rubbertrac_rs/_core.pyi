@@ -320,6 +320,32 @@ def fit_arrhenius(
 ) -> tuple[list[float], list[float], NDArray[np.float64], float]: ...
 
 # (T, counts, log_at, log_bt, mismatch, overlap, anchor, omega, storage, loss, merged)
+class IsothermShift:
+    # per isotherm: temperature (°C), counts, log_at, log_bt, mismatch, overlap; the anchor's
+    # index; the merged curve (omega rad/s at T_ref, storage, loss Pa) and merged counts
+    @property
+    def temperature(self) -> NDArray[np.float64]: ...
+    @property
+    def counts(self) -> list[int]: ...
+    @property
+    def log_at(self) -> NDArray[np.float64]: ...
+    @property
+    def log_bt(self) -> NDArray[np.float64]: ...
+    @property
+    def mismatch(self) -> NDArray[np.float64]: ...
+    @property
+    def overlap(self) -> NDArray[np.float64]: ...
+    @property
+    def anchor(self) -> int: ...
+    @property
+    def omega(self) -> NDArray[np.float64]: ...
+    @property
+    def storage(self) -> NDArray[np.float64]: ...
+    @property
+    def loss(self) -> NDArray[np.float64]: ...
+    @property
+    def merged(self) -> list[int]: ...
+
 def shift_isotherms(
     omega: NDArray[np.float64],
     storage: NDArray[np.float64],
@@ -332,19 +358,7 @@ def shift_isotherms(
     min_overlap: float | None = None,
     merge_decades: float | None = None,
     shift: ShiftFunction | None = None,
-) -> tuple[
-    NDArray[np.float64],
-    list[int],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    int,
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    list[int],
-]: ...
+) -> IsothermShift: ...
 
 # tire: the brush model (rubbertrac_core::tire; docs/model.md §5–6, Sect. 4)
 class TireGeometry:

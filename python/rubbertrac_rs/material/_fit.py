@@ -248,7 +248,7 @@ def from_isotherms(
     omega = 2.0 * np.pi * f if unit == "Hz" else f
     if modulus == "tensile":
         gp, gpp = gp / 3.0, gpp / 3.0
-    temps, counts, log_at, log_bt, mis, ovl, anchor, w, a, b, merged = _core.shift_isotherms(
+    r = _core.shift_isotherms(
         omega,
         gp,
         gpp,
@@ -261,6 +261,9 @@ def from_isotherms(
         merge,
         None if s is None else s._kernel,
     )
+    temps, counts, log_at, log_bt = r.temperature, r.counts, r.log_at, r.log_bt
+    mis, ovl, anchor, merged = r.mismatch, r.overlap, r.anchor, r.merged
+    w, a, b = r.omega, r.storage, r.loss
     factors = ShiftTable(temps, log_at)
     out = cls.from_table(
         w,

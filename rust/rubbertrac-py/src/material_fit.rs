@@ -43,20 +43,35 @@ pub struct PronyFitResult {
 }
 /// (parameters, standard errors, residuals, rms).
 type LawTuple<'py> = (Vec<f64>, Vec<f64>, Array<'py>, f64);
-/// (T, counts, log_at, log_bt, mismatch, overlap, anchor, omega, storage, loss, merged).
-type IsoTuple<'py> = (
-    Array<'py>,
-    Vec<usize>,
-    Array<'py>,
-    Array<'py>,
-    Array<'py>,
-    Array<'py>,
-    usize,
-    Array<'py>,
-    Array<'py>,
-    Array<'py>,
-    Vec<usize>,
-);
+/// Raw isotherms shifted into a master curve, by name: per isotherm (sorted as the core groups
+/// them) its temperature (°C), point count, log10 a_T, log10 b_T, mismatch and overlap; the
+/// anchor isotherm's index; the merged master curve (ω rad/s at T_ref, G′, G″ Pa) and how
+/// many points each merged point stands for.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct IsothermShift {
+    /// Isotherm temperatures, °C.
+    temperature: Py<PyArray1<f64>>,
+    /// Points per isotherm.
+    counts: Vec<usize>,
+    /// log10 a_T per isotherm.
+    log_at: Py<PyArray1<f64>>,
+    /// log10 b_T per isotherm.
+    log_bt: Py<PyArray1<f64>>,
+    /// rms log mismatch against the neighbour each was shifted onto.
+    mismatch: Py<PyArray1<f64>>,
+    /// Overlap with that neighbour, decades.
+    overlap: Py<PyArray1<f64>>,
+    /// Index of the anchor isotherm (nearest T_ref).
+    anchor: usize,
+    /// Merged reduced frequencies, rad/s.
+    omega: Py<PyArray1<f64>>,
+    /// Merged G′, Pa.
+    storage: Py<PyArray1<f64>>,
+    /// Merged G″, Pa.
+    loss: Py<PyArray1<f64>>,
+    /// Raw points per merged point.
+    merged: Vec<usize>,
+}
 
 /// (x ≥ 0 minimising ‖A x − b‖, ‖A x − b‖, passes) for a C-contiguous float64 `a` (m × n).
 #[pyfunction]
@@ -169,7 +184,7 @@ fn shift_isotherms<'py>(
     min_overlap: Option<f64>,
     merge_decades: Option<f64>,
     shift: Option<PyRef<'py, ShiftFunction>>,
-) -> PyResult<IsoTuple<'py>> {
+) -> PyResult<IsothermShift> {
     let (w, a, b, t) = (
         slice1("frequency", &omega)?,
         slice1("storage", &storage)?,
@@ -187,24 +202,25 @@ fn shift_isotherms<'py>(
     let r = py
         .detach(|| isotherms::shift_isotherms(w, a, b, t, t_ref, &options, fixed.as_ref()))
         .map_err(to_py)?;
-    Ok((
-        r.temperature.into_pyarray(py),
-        r.counts,
-        r.log_at.into_pyarray(py),
-        r.log_bt.into_pyarray(py),
-        r.mismatch.into_pyarray(py),
-        r.overlap.into_pyarray(py),
-        r.anchor,
-        r.omega.into_pyarray(py),
-        r.storage.into_pyarray(py),
-        r.loss.into_pyarray(py),
-        r.merged,
-    ))
+    Ok(IsothermShift {
+        temperature: r.temperature.into_pyarray(py).unbind(),
+        counts: r.counts,
+        log_at: r.log_at.into_pyarray(py).unbind(),
+        log_bt: r.log_bt.into_pyarray(py).unbind(),
+        mismatch: r.mismatch.into_pyarray(py).unbind(),
+        overlap: r.overlap.into_pyarray(py).unbind(),
+        anchor: r.anchor,
+        omega: r.omega.into_pyarray(py).unbind(),
+        storage: r.storage.into_pyarray(py).unbind(),
+        loss: r.loss.into_pyarray(py).unbind(),
+        merged: r.merged,
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nnls, m)?)?;
     m.add_class::<PronyFitResult>()?;
+    m.add_class::<IsothermShift>()?;
     m.add_function(wrap_pyfunction!(fit_prony_table, m)?)?;
     m.add_function(wrap_pyfunction!(fit_wlf, m)?)?;
     m.add_function(wrap_pyfunction!(fit_arrhenius, m)?)?;
