@@ -98,30 +98,5 @@ pub fn tread_deformation(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::material::{Prony, Source};
-
-    #[test]
-    fn the_papers_example_gives_1_0283() {
-        // Eq. 5 against the curve's own J″ (one Maxwell term), then the paper's numbers
-        let p = Prony::new(1e6, &[2e6], &[1.0]).unwrap();
-        let c = MasterCurve::new(Source::Prony(p), 20.0, None).unwrap();
-        let r = tread_deformation(&c, &[1.0], &[3e5], &[0.01], &[0.1], &[1.0], &[20.0]).unwrap();
-        let j = r.loss_compliance[0];
-        let want = 1.0 + PI * 3e5 * 0.01 * 1.0 * j / 0.1; // Eq. 5 with μ_C = 1
-        assert!((r.mu[0] / want - 1.0).abs() < 1e-15);
-        // and with J″ = 3e-7 the factor is the paper's 1.0283
-        assert!(((1.0 + PI * 3e5 * 3e-7 / 10.0) - 1.0283).abs() < 5e-5);
-    }
-
-    #[test]
-    fn bad_points_are_refused_by_name() {
-        let p = Prony::new(1e6, &[2e6], &[1.0]).unwrap();
-        let c = MasterCurve::new(Source::Prony(p), 20.0, None).unwrap();
-        let e = tread_deformation(&c, &[-1.0], &[3e5], &[0.01], &[0.1], &[1.0], &[20.0]).unwrap_err();
-        assert!(e.to_string().starts_with("mu_c"), "{e}");
-        let e = tread_deformation(&c, &[1.0], &[3e5, 1.0], &[0.01], &[0.1, 1.0, 2.0], &[1.0], &[20.0]);
-        assert!(e.is_err());
-    }
-}
+#[path = "tests/tread.rs"]
+mod tests;
