@@ -470,3 +470,13 @@ def test_general_tire_with_a_table_pickles_and_reads_its_geometry_from_the_core(
     assert (back.p_m, back.C_s) == (t.p_m, t.C_s)
     assert back.critical_adhesional_slip == t.critical_adhesional_slip
     assert back.critical_slip == t.critical_slip
+
+
+def test_a_table_law_that_starts_above_p_m_over_10_takes_its_exponent_over_its_own_range() -> None:
+    # the static law's load exponent is the secant over the top decade, or over the table's
+    # own nodes where they start higher: a power-law table gives the power-law tire either way
+    p = np.geomspace(1e5, 4e5, 10)  # p_m = 2e5 Pa: the table starts at p_m/2
+    g = rt.GeneralBrushTire(*GEOM, mu=(p, 0.9 * (p / 2e5) ** -0.2), mu_s=1.1)
+    t = rt.BrushTire(*GEOM, mu0=0.9, mu_s=1.1, n=0.2)
+    s = np.linspace(0.0, 0.99, 23)
+    np.testing.assert_allclose(g.curve(s).mu, t.curve(s).mu, rtol=1e-9, atol=1e-15)

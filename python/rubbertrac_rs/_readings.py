@@ -18,7 +18,7 @@ SUMMIT_WINDOW_DESCRIPTORS = "eq8"
 TIRE_MIN_SLIDING_VELOCITY = 1e-4
 
 #: [reading] FrictionModel.tire: decades of pressure below p_m at which μ_k is sampled; below,
-#: the tire continues the law as the power law of its lowest nodes.
+#: the law is continued by TIRE_LOW_PRESSURE_RULE.
 TIRE_PRESSURE_DECADES = 3.0
 
 #: [reading] The static law of the general brush tire (docs/model.md §6; tire/_general.py

@@ -54,32 +54,26 @@ def static_law(
     general law ``rule`` says how (one row of ``mu_kinetic`` per slip, its last column at
     p = p_m):
 
-    * ``"load_exponent"`` (default, ``TIRE_STATIC_LAW``): the paper's form
-      μ_st = μ_s (p/p_m)^(−n_s) with n_s the load exponent of the row — the secant
-      −Δln μ/Δln p between p_m/10^``TIRE_STATIC_FIT_DECADES`` and p_m — bounded to
-      [0, ``TIRE_STATIC_MAX_EXPONENT``]. With n_s ≥ 0 the stick limit over the
-      stick stress, 4 μ_st(p(x))(1 − x), falls along the patch, so the breakaway point is
-      unique and moves continuously with the slip, and a stick zone starts at the leading
-      edge (initial slope C_s/F_z). A law whose μ rises with pressure (n < 0, common for a
-      friction model at low pressure) would make that ratio vanish at x → 0: the patch
-      would break away at its leading edge at any slip. For a power law μ_0 (p/p_m)^(−n),
-      0 ≤ n < 1, this is exactly the paper's static law.
+    * ``"load_exponent"`` (default, ``TIRE_STATIC_LAW``): the paper's form μ_st = μ_s (p/p_m)^(−n_s)
+      with n_s the load exponent of the row — the secant −Δln μ/Δln p between
+      p_m/10^``TIRE_STATIC_FIT_DECADES`` (or a table's lowest node, if higher) and p_m — bounded to
+      [0, ``TIRE_STATIC_MAX_EXPONENT``]. With n_s ≥ 0 the stick limit over the stick stress, 4
+      μ_st(p(x))(1 − x), falls along the patch, so the breakaway point is unique and moves
+      continuously with the slip, and a stick zone starts at the leading edge (initial slope
+      C_s/F_z). A law whose μ rises with pressure (n < 0, common for a friction model at low
+      pressure) would make that ratio vanish at x → 0: the patch would break away at its leading
+      edge at any slip. For a power law μ_0 (p/p_m)^(−n), 0 ≤ n < 1, this is exactly the paper's
+      static law.
     * ``"scaled"``: μ_st(p, v) = μ_s μ(p, v)/μ(p_m, v), the kinetic law's own shape (the
       reading before issue 9; fine for smooth laws that fall with pressure).
 
     This is the one place where that choice is made.
     """
-    if rule == "scaled":
+    if _static_rule(rule) == "scaled":
         return mu_s * mu_kinetic / mu_kinetic[..., -1:]
-    if rule != "load_exponent":
-        raise InvalidParameterError(f"static_law must be 'load_exponent' or 'scaled', got {rule!r}")
     x = ln_p - ln_p[-1]
-    x_fit = -TIRE_STATIC_FIT_DECADES * math.log(10.0)
-    if x[0] > x_fit:
-        raise InvalidDataError(
-            f"mu: the static law's load exponent is taken over [p_m/10^{TIRE_STATIC_FIT_DECADES:g},"
-            " p_m]; the pressure nodes do not reach that low"
-        )
+    # the top decade, or the whole table where its nodes start higher (at least two nodes)
+    x_fit = max(-TIRE_STATIC_FIT_DECADES * math.log(10.0), float(x[0]))
     ln_mu = np.log(mu_kinetic)
     # the secant of ln μ over the top decade (the node at p_m/10 is on every grid the tire
     # builds; a table is interpolated linearly in log–log there)
@@ -93,6 +87,13 @@ def static_law(
     n = np.clip(-slope, 0.0, TIRE_STATIC_MAX_EXPONENT)
     law: NDArray[np.float64] = mu_s * np.exp(-n[..., None] * x)
     return law
+
+
+def _static_rule(rule: Any) -> str:
+    """The name of a static-law reading, or InvalidParameterError naming ``static_law``."""
+    if not (isinstance(rule, str) and rule in ("load_exponent", "scaled")):
+        raise InvalidParameterError(f"static_law must be 'load_exponent' or 'scaled', got {rule!r}")
+    return rule
 
 
 def _check_end_slope(ln_p: NDArray[np.float64], ln_mu: NDArray[np.float64]) -> None:
@@ -213,11 +214,7 @@ class GeneralBrushTire:
         pressure_grid: ArrayLike | None = None,
         static_law: Literal["load_exponent", "scaled"] = TIRE_STATIC_LAW,  # type: ignore[assignment]
     ) -> None:
-        if static_law not in ("load_exponent", "scaled"):
-            raise InvalidParameterError(
-                f"static_law must be 'load_exponent' or 'scaled', got {static_law!r}"
-            )
-        self.static_law = static_law
+        self.static_law = _static_rule(static_law)
         self.load = positive("load", load)
         self.contact_length = positive("contact_length", contact_length)
         self.width = positive("width", width)
