@@ -60,6 +60,11 @@ pub const DETREND_MAX_DEGREE: usize = 32;
 /// practice.
 pub const MINIMIZE_MAX_ITER: usize = 200;
 
+/// The NNLS passive-set subproblem is solved by Householder QR when every |R_ii| exceeds this ×
+/// ε · max(m, n) · max |R_ii| (a condition number below ~1e12 for the small Prony problems),
+/// else by the SVD, which handles rank-deficient sets of nearly collinear columns.
+pub const NNLS_QR_RANK_FACTOR: f64 = 1e3;
+
 /// First lag of the default range of the Eq. 8 fit, in samples: λ ≥ 3·dx. The first lags carry
 /// the sensor noise (a constant 2σ_n² on C_z, relatively largest where C_z is smallest) and the
 /// scanner's low-pass filtering; the PSD fit's default upper frequency, 2/3 of the Nyquist

@@ -20,9 +20,9 @@ use super::shift::{Shift, GAS_CONSTANT, ZERO_CELSIUS_IN_KELVIN};
 use super::table::TableCurve;
 use crate::error::{Error, Result};
 use crate::tolerances::{
-    NNLS_MAX_ITER_FACTOR, NNLS_MIN_MAX_ITER, PRONY_FIT_GRID_MARGIN_DECADES, PRONY_FIT_MAX_DECADES,
-    PRONY_FIT_MAX_TERMS, PRONY_FIT_MAX_TERMS_PER_DECADE, PRONY_FIT_SAMPLES_PER_DECADE, WLF_FIT_C2_SCAN,
-    WLF_FIT_C2_SPAN, WLF_FIT_XTOL,
+    NNLS_MAX_ITER_FACTOR, NNLS_MIN_MAX_ITER, NNLS_QR_RANK_FACTOR, PRONY_FIT_GRID_MARGIN_DECADES,
+    PRONY_FIT_MAX_DECADES, PRONY_FIT_MAX_TERMS, PRONY_FIT_MAX_TERMS_PER_DECADE, PRONY_FIT_SAMPLES_PER_DECADE,
+    WLF_FIT_C2_SCAN, WLF_FIT_C2_SPAN, WLF_FIT_XTOL,
 };
 
 /// The solution of [`nnls`].
@@ -49,7 +49,7 @@ fn passive_solve(a: &DMatrix<f64>, b: &DVector<f64>, cols: &[usize]) -> Result<D
         let r = qr.r();
         let diag: Vec<f64> = (0..k).map(|i| r[(i, i)].abs()).collect();
         let dmax = diag.iter().copied().fold(0.0, f64::max);
-        let floor = dmax * f64::EPSILON * (a.nrows().max(a.ncols()) as f64) * 1e3;
+        let floor = dmax * f64::EPSILON * (a.nrows().max(a.ncols()) as f64) * NNLS_QR_RANK_FACTOR;
         if diag.iter().all(|&d| d > floor) {
             let qtb = qr.q().tr_mul(b);
             if let Some(x) = r.solve_upper_triangular(&qtb.rows(0, k).into_owned()) {
