@@ -64,6 +64,18 @@ impl HysteresisPrefactor {
     /// The names accepted by [`HysteresisPrefactor::parse`].
     pub const NAMES: [&'static str; 2] = ["pi", "printed"];
 
+    /// The default reading, c_H = π.
+    pub const DEFAULT: Self = Self::Pi;
+
+    /// The name of a named prefactor (`"custom"` for a value).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Pi => "pi",
+            Self::Printed => "printed",
+            Self::Custom(_) => "custom",
+        }
+    }
+
     /// The prefactor named `name` (`"pi"` or `"printed"`).
     pub fn parse(name: &str) -> Result<Self> {
         match name {
@@ -256,7 +268,7 @@ pub fn gap_from_summit_gap(summit_gap: f64, summit_scale: f64, summit_shift: f64
 pub fn named() -> Vec<(&'static str, &'static str)> {
     vec![
         ("spectrum_length", SpectrumLength::default().name()),
-        ("hysteresis_prefactor", "pi"),
+        ("hysteresis_prefactor", HysteresisPrefactor::DEFAULT.name()),
         ("thermal_contact_length", ContactLength::NAMES[0]),
         ("thermal_heat_area", HeatArea::NAMES[0]),
     ]

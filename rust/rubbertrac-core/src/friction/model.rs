@@ -45,7 +45,7 @@ impl Default for ModelOptions {
     fn default() -> Self {
         ModelOptions {
             b: crate::readings::DEFAULT_PENETRATION_FACTOR,
-            prefactor: HysteresisPrefactor::Pi,
+            prefactor: HysteresisPrefactor::DEFAULT,
             spectrum_length: SpectrumLength::default(),
         }
     }
