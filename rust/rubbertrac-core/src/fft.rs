@@ -189,18 +189,15 @@ impl LongRealFft {
         2 * self.n
     }
 
-    /// Always `false` (L ≥ 2).
-    pub fn is_empty(&self) -> bool {
-        false
-    }
-
     /// The number n = L/2 of packed complex values (and the length of every buffer).
+    #[cfg(test)]
     pub fn complex_len(&self) -> usize {
         self.n
     }
 
     /// The factors (n1, n2) of n = n1·n2: the rows and columns of the matrix view (see the module
     /// documentation), n1 ≤ n2.
+    #[cfg(test)]
     pub fn factors(&self) -> (usize, usize) {
         (self.n1, self.n2)
     }
@@ -208,6 +205,7 @@ impl LongRealFft {
     /// Where bin k (0 ≤ k < n) lies in the transformed buffer: k1 n2 + k2 for k = k1 + n1 k2.
     /// Bin 0 is at 0, and shares it with bin n (see [`LongRealFft::process`]).
     #[inline]
+    #[cfg(test)]
     pub fn position(&self, k: usize) -> usize {
         (k % self.n1) * self.n2 + k / self.n1
     }
@@ -218,6 +216,7 @@ impl LongRealFft {
     }
 
     /// Bin k (0 ≤ k ≤ n) of a transformed buffer, in natural numbering; bins 0 and n are real.
+    #[cfg(test)]
     pub fn bin(&self, buf: &[C64], k: usize) -> C64 {
         if k == 0 {
             C64::new(buf[0].re, 0.0)
@@ -242,6 +241,7 @@ impl LongRealFft {
     ///
     /// # Errors
     /// `buf` not of length n, or `x` longer than L.
+    #[cfg(test)]
     pub fn fill(&self, buf: &mut [C64], x: &[f64], f: impl Fn(f64) -> f64 + Sync) -> Result<()> {
         self.check_real(buf, x)?;
         buf.par_chunks_mut(MIN_CHUNK).enumerate().for_each(|(c, chunk)| pack(chunk, x, c * MIN_CHUNK, &f));

@@ -15,19 +15,19 @@
 //!   real contact area (Eq. 17), penetration (Eq. 12).
 //! * [`friction`] — μ_hys (Eq. 11), μ_adh (Eq. 16), μ_k (Eq. 10) over friction maps.
 //! * [`readings`] — every reading docs/model.md chose for an ambiguity of the paper, in one place.
-//! * [`material`] — viscoelastic master curves and shift functions.
 //! * [`tire`] — the non-Amontons brush model: μ–slip curves (Sect. 4, Eqs. 18–42) and slip
 //!   kinematics (Eq. 1).
 //!
 //! All quantities are SI (metres, pascals, seconds).
 #![warn(missing_docs)]
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 pub mod contact;
 pub mod error;
-pub mod fft;
+mod fft;
 pub mod friction;
 pub mod material;
-pub mod numerics;
+mod numerics;
 pub mod parallel;
 pub mod readings;
 pub mod surface;
@@ -35,3 +35,5 @@ pub mod tire;
 pub mod tolerances;
 
 pub use error::{Error, Result};
+/// The one scalar minimiser of the crate (Brent's method), for callers outside it.
+pub use numerics::brent_minimize;

@@ -1,5 +1,5 @@
 //! The readings of the paper chosen by docs/model.md, in ONE place (docs/model.md §1–4 and §8,
-//! **[reading]**).
+//! **\[reading\]**).
 //!
 //! The extracted text of Heinrich & Klüppel (2008) lost its Greek letters and two of its
 //! normalisations; docs/model.md fixes one reading for each ambiguity. Every kernel of
@@ -28,13 +28,13 @@ pub const EQ15_PREFACTOR: f64 = 0.09;
 /// This is the 808.
 pub const EQ17_DENOMINATOR: f64 = 808.0;
 
-/// The smallest minimum coupling length λ_min (m) the chain accepts **[reading]**: 1 nm, a few
+/// The smallest minimum coupling length λ_min (m) the chain accepts **\[reading\]**: 1 nm, a few
 /// monomer lengths (the Kuhn length of SBR is about 1 nm), below which a continuum modulus
 /// |G*(ω)| has no meaning. A root of Eq. 15 below it (tracks with D near 2 at high pressure,
 /// where (λ_min/ξ∥)^(3D−6) varies slowly) is reported unsolved, never as a number.
 pub const MIN_COUPLING_LENGTH: f64 = 1e-9;
 
-/// A_c/A_0 at or above this is full contact **[reading]**: Eq. 17 is a partial-contact law,
+/// A_c/A_0 at or above this is full contact **\[reading\]**: Eq. 17 is a partial-contact law,
 /// unbounded as the gap falls far below the heights (e.g. 10⁸ Pa on the paper's asphalt), so
 /// such points are reported unsolved with every number NaN, never as numbers.
 pub const CONTACT_AREA_MAX: f64 = 1.0;
@@ -45,7 +45,7 @@ pub const DEFAULT_PENETRATION_FACTOR: f64 = 1.0;
 /// The prefactor c_H of μ_hys = c_H <δ> K/(σ0 ℓ²) (Eq. 11 as docs/model.md §4 reduces it), by
 /// name.
 ///
-/// **[reading]** As printed Eq. 11 is not dimensionless: S(ω) is the spectrum of the height
+/// **\[reading\]** As printed Eq. 11 is not dimensionless: S(ω) is the spectrum of the height
 /// normalised by a length ℓ ([`SpectrumLength`]), and its prefactor is not recoverable from the
 /// extracted text.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,7 +109,7 @@ impl HysteresisPrefactor {
 }
 
 /// The length ℓ that normalises the height spectrum in Eq. 11, μ_hys = c_H <δ> K/(σ0 ℓ²),
-/// by name **[reading]** (docs/model.md §4).
+/// by name **\[reading\]** (docs/model.md §4).
 ///
 /// As printed, Eq. 11 carries a length² too many: the spectrum is that of the height in units
 /// of ℓ. The default ℓ = ξ⊥ (heights in units of the roughness amplitude) gives, with the
@@ -249,7 +249,7 @@ impl HeatArea {
     }
 }
 
-/// σ_s of Eqs. 13, 15, 17 **[reading]**: dimensionless, the summit rms height divided by ξ⊥,
+/// σ_s of Eqs. 13, 15, 17 **\[reading\]**: dimensionless, the summit rms height divided by ξ⊥,
 /// σ_s = s σ/ξ⊥ (`summit_scale` s, rms height σ in metres).
 #[inline]
 pub fn sigma_s(summit_scale: f64, sigma: f64, xi_perp: f64) -> f64 {

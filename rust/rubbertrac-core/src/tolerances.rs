@@ -109,18 +109,18 @@ pub const FIT_MIN_SLOPE_SIGNIFICANCE: f64 = 3.0;
 pub const DESPIKE_SCALE_CAP: f64 = 2.0;
 
 /// Real FFT lengths L from which a single profile is transformed by the parallel
-/// [`crate::fft::LongRealFft`] instead of realfft on one core. Measured on 2 cores (one
+/// `crate::fft::LongRealFft` instead of realfft on one core. Measured on 2 cores (one
 /// transform, best of 5, realfft time / parallel time): 0.8 at L = 5·10⁵, 1.3 at 10⁶, 1.7 at
 /// 2·10⁶, 1.8 … 2.0 from 4·10⁶ to 2·10⁷; below about 10⁶ the fork-join and the strided column pass
 /// cost what the second core saves.
 pub const LONG_FFT_MIN_LEN: usize = 1 << 20;
 
 /// Adjacent columns gathered into one contiguous block by the column pass of
-/// [`crate::fft::LongRealFft`] (each strided row access then reads this many complex values,
+/// `crate::fft::LongRealFft` (each strided row access then reads this many complex values,
 /// 16 bytes each; the block of n1 ≈ √n rows stays within the L2 cache).
 pub const FFT_COLUMN_BLOCK: usize = 16;
 
-/// Side of the square tiles (in complex values) in which [`crate::fft::LongRealFft`] converts
+/// Side of the square tiles (in complex values) in which `crate::fft::LongRealFft` converts
 /// between natural order and its permuted layout (a tile of 32 × 32 values is 16 KB, in L1).
 pub const FFT_TILE: usize = 32;
 
@@ -189,7 +189,7 @@ pub const SYNTH_MAX_SAMPLES: usize = 1 << 31;
 /// a = 8, 2e-10 … 9e-10 at a = 20 (β from 1.01 to 2.99), ∞ beyond a ≈ 710.
 pub const IBETA_SERIES_FORCED_MAX_A: f64 = 20.0;
 
-/// Number of realfft plans (by length) kept by [`crate::fft::real_forward_plan`].
+/// Number of realfft plans (by length) kept by `crate::fft::real_forward_plan`.
 pub const PLAN_CACHE_SIZE: usize = 8;
 
 /// Elementwise loops of a PSD segment at least this long run in parallel.
@@ -477,7 +477,7 @@ pub const BRUSH_TABLE_STEP: f64 = 1.0 / 32.0;
 /// more there. 4096 nodes of 16 bytes stay in the L2 cache; building them takes ~0.5 ms.
 pub const BRUSH_TABLE_MAX_NODES: usize = 4096;
 
-/// Terms of each Chebyshev expansion of x^(−a) B(x; a, a) ([`crate::tire::beta`]): on the
+/// Terms of each Chebyshev expansion of x^(−a) B(x; a, a) (`crate::tire::beta`): on the
 /// worst piece [3/8, 1/2] the series converges like 17.9^(−k), 16 terms reach 1e-20.
 pub const BETA_CHEBYSHEV_TERMS: usize = 16;
 

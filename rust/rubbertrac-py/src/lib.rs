@@ -2,7 +2,8 @@
 //!
 //! Each function validates, borrows its arrays without copying (C-contiguous float64, which the
 //! Python layer guarantees), releases the GIL, calls the core and converts its error into one of
-//! the exceptions of [`errors`]. No numerics live here.
+//! the exceptions of [`errors`]. No numerics live here, and no `unsafe` code.
+#![forbid(unsafe_code)]
 
 use pyo3::prelude::*;
 
@@ -40,7 +41,7 @@ fn minimize_scalar(f: &Bound<'_, PyAny>, a: f64, b: f64, xtol: f64) -> PyResult<
         return Err(errors::to_py(rubbertrac_core::Error::parameter("xtol", xtol, "finite and > 0")));
     }
     let mut failure: Option<PyErr> = None;
-    let r = rubbertrac_core::numerics::brent_minimize(
+    let r = rubbertrac_core::brent_minimize(
         |x| {
             if failure.is_some() {
                 return f64::NAN;

@@ -68,7 +68,7 @@ impl TrackParams {
         Ok(TrackParams { d, xi_perp, xi_par, sigma, summit_scale, summit_shift })
     }
 
-    /// σ_s = s σ/ξ⊥ (dimensionless) **[reading]**.
+    /// σ_s = s σ/ξ⊥ (dimensionless) **\[reading\]**.
     pub fn sigma_s(&self) -> f64 {
         sigma_s(self.summit_scale, self.sigma, self.xi_perp)
     }

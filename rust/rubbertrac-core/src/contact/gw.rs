@@ -15,7 +15,7 @@
 //!   F_n(t) far below the smallest double is still a number ([`HeightDistribution::ln_gw`]).
 //!   For n = 1/2, 1, 3/2 (the model's orders) the scaled pairs F_n/φ, F_{n−1}/φ are tabulated
 //!   once from that quadrature and continued between nodes by the Taylor series of the linear
-//!   ODE they satisfy ([`GaussTaylor`]): the same accuracy at ~1/100 of the cost.
+//!   ODE they satisfy (`GaussTaylor`): the same accuracy at ~1/100 of the cost.
 //! * **Empirical** (N samples): F_n(t) = Σ max(z_i − t, 0)^n / N over the samples sorted once.
 //!   n = 0 is a binary search; n = 1 uses the non-negative suffix sums G_j = Σ_{i ≥ j}(z_i − z_j)
 //!   (compensated), F_1 = (G_j + (N − j)(z_j − t))/N without cancellation; every other n a

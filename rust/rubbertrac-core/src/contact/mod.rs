@@ -5,7 +5,7 @@
 //! * [`coupling`] — minimum coupling length λ_min (Eq. 15), real contact area (Eq. 17) and
 //!   penetration (Eq. 12).
 //!
-//! The constants and choices docs/model.md marks **[reading]** are in [`crate::readings`].
+//! The constants and choices docs/model.md marks **\[reading\]** are in [`crate::readings`].
 
 pub mod coupling;
 pub mod gap;

@@ -9,7 +9,7 @@
 //! U = ln(ξ∥/λ_min): integrated in panels of [`HYSTERESIS_PANEL`] (a quarter decade), each by
 //! adaptive Gauss–Kronrod to [`HYSTERESIS_RTOL`] (the integrand is positive, so the sum meets
 //! the same relative tolerance). Kinks of a tabulated master curve are found by the adaptive
-//! bisection. c_H and ℓ are **[readings]** ([`crate::readings::HysteresisPrefactor`],
+//! bisection. c_H and ℓ are **\[readings\]** ([`crate::readings::HysteresisPrefactor`],
 //! [`crate::readings::SpectrumLength`]; default c_H = π, ℓ = ξ⊥).
 
 use rayon::prelude::*;
@@ -57,7 +57,7 @@ impl<'a> Integrand<'a> {
         Ok(q.value)
     }
 
-    /// Cumulative panel integrals: c[j] = ∫_0^(j Δ), j = 0..=ceil(U/Δ).
+    /// Cumulative panel integrals: c\[j\] = ∫_0^(j Δ), j = 0..=ceil(U/Δ).
     pub fn table(&self, u_max: f64) -> Result<Vec<f64>> {
         let m = (u_max / HYSTERESIS_PANEL).ceil().max(0.0) as usize;
         let mut c = Vec::with_capacity(m + 1);

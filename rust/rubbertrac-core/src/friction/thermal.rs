@@ -30,7 +30,7 @@
 //! the macro-asperity contacts of a sliding tread do). The reported ΔT is the **maximum**
 //! (trailing-edge) rise; at high Péclet number the mean over a band source is 2/3 of it.
 //!
-//! **[reading] The one scale** (docs/model.md §8, in [`crate::readings`]): ℓ_c
+//! **\[reading\] The one scale** (docs/model.md §8, in [`crate::readings`]): ℓ_c
 //! ([`ContactLength`], default ξ∥) and the area that carries q ([`HeatArea`], default the
 //! nominal one; `Real`: q/(A_c/A_0) on spots of size ℓ_c).
 
@@ -131,9 +131,9 @@ pub struct FlashTemperature {
     pub rubber: Body,
     /// The road.
     pub road: Body,
-    /// ℓ_c **[reading]**.
+    /// ℓ_c **\[reading\]**.
     pub contact_length: ContactLength,
-    /// The area that carries q **[reading]**.
+    /// The area that carries q **\[reading\]**.
     pub heat_area: HeatArea,
     /// Tolerance of the contact temperature, K: the fixed point is solved until its bracket is
     /// this narrow or its residual is below it (finite, > 0).

@@ -23,7 +23,7 @@
 //! only Z: the two mask terms are prefix sums of q and N_k = N − k.
 //!
 //! A single profile with L ≥ [`LONG_FFT_MIN_LEN`] is transformed by the parallel real FFT of
-//! [`crate::fft`] (realfft runs one transform on one core): two FFT-sized buffers (each L reals,
+//! `crate::fft` (realfft runs one transform on one core): two FFT-sized buffers (each L reals,
 //! about 4× the input for all lags together) and O(√L) twiddles besides the outputs (2×), see
 //! `long_row_fft`. Rows of a scan and shorter profiles use realfft, one row per thread, with a
 //! reused workspace of three FFT-sized arrays and one plan.

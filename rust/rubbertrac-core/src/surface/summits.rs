@@ -1,4 +1,4 @@
-//! Summit distribution on the largest roughness scale (docs/model.md §1 **[reading]**).
+//! Summit distribution on the largest roughness scale (docs/model.md §1 **\[reading\]**).
 //!
 //! The summits are the maxima of z over consecutive, non-overlapping windows of `w` samples
 //! along each row, `w = round(window / dx)` (the window is ξ∥ in the model). With the mean plane

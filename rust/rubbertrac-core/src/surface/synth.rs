@@ -11,7 +11,7 @@
 //! X_0 = 0,  X_m = sqrt(S(f_m) Δf / 4) (g + i g′) for 0 < m < n/2,  X_{n/2} = sqrt(S(f_{n/2}) Δf) g
 //! ```
 //!
-//! with g, g′ independent standard normals, so that E[z_j²] = Σ_{m≥1} S(f_m) Δf (Parseval, the
+//! with g, g′ independent standard normals, so that E\[z_j²\] = Σ_{m≥1} S(f_m) Δf (Parseval, the
 //! convention of the periodogram S_m = 2|Z_m|² dx/n) and the track has zero mean exactly. The
 //! track is periodic, hence stationary, and its expected height-difference correlation is exact:
 //!

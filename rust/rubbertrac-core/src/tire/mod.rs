@@ -10,13 +10,13 @@
 //!
 //! * [`brush`] — the breakaway point α_a(S) and μ(S) for μ_k = μ_0 (p/p_m)^(−n) (Eqs. 27–34),
 //!   with [`BrushTire::curve`] over slip arrays in parallel and [`BrushTire::peak`].
-//! * [`beta`] — the incomplete beta function of the sliding force (Eq. 27).
+//! * `beta` — the incomplete beta function of the sliding force (Eq. 27).
 //! * [`published`] — the curves f₁ (Eq. 35) and f₂ (Eq. 41) as the paper prints them.
 //! * [`general`] — any tabulated local law μ(p) (or μ(p, v_s) per slip), integrated over the
 //!   patch.
 //! * [`kinematics`] — slip from speeds, slip velocity and its shares (Eq. 1).
 
-pub mod beta;
+mod beta;
 pub mod brush;
 pub mod general;
 pub mod kinematics;
