@@ -1,4 +1,5 @@
 use super::*;
+use std::f64::consts::PI;
 
 #[test]
 fn gaussian_f32_matches_the_values_of_model_md() {
