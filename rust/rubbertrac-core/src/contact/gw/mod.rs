@@ -48,6 +48,8 @@ use std::sync::Arc;
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::tolerances::{GW_GAUSS_LOG_RANGE, GW_GAUSS_RTOL, GW_TREE_LEAF, GW_TREE_SERIES_TOL};
 
 /// The shape of a height distribution of zero mean and unit variance (if normalised).
 #[derive(Debug)]

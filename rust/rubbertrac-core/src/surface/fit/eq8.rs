@@ -59,7 +59,7 @@ pub fn default_lag_range(lag: &[f64], count: &[u64], dx: f64) -> Result<(f64, f6
 /// of [`crate::surface::hdc`] with lags multiplied by `dx`. Points with `count == 0` or NaN `cz`
 /// are dropped, and so are values C_z ≤ [`FIT_HDC_MIN_CZ`] (rms height differences below a
 /// picometre: the rounding noise of a constant profile, not roughness). The points inside
-/// `lag_range` (default [`default_lag_range`]) are thinned to about [`FIT_POINTS_PER_DECADE`]
+/// `lag_range` (default [`default_lag_range`]) are thinned to about [`FIT_POINTS_PER_DECADE`](crate::tolerances::FIT_POINTS_PER_DECADE)
 /// log-spaced lags (so that the many large lags of an all-lag C_z do not dominate) and fitted
 /// with uniform weights in log space by [`fit_broken_line`] with x = ln λ, y = ln C_z:
 /// D = (6 − b)/2, ξ⊥ = exp(c/2), ξ∥ = exp(x_b).

@@ -2,6 +2,8 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::eq8::{fit_hdc_points, hdc_points, HdcPoints};
+#[cfg(doc)]
+use super::fit_hdc;
 use super::SelfAffineFit;
 use crate::error::{Error, Result};
 use crate::surface::synth::{flat_power_law_hdc, TailIntegral};

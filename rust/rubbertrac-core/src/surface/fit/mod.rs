@@ -56,6 +56,8 @@ pub use eq9::fit_hdc_eq9;
 pub use psd::{default_frequency_range, fit_psd};
 
 use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::tolerances::FIT_BREAK_XTOL;
 use crate::tolerances::{FIT_MIN_SLOPE_SIGNIFICANCE, FIT_POINTS_PER_DECADE, FIT_RANGE_SLACK};
 
 /// D, ξ⊥, ξ∥ with standard errors, from [`fit_hdc`] or [`fit_psd`].

@@ -1,5 +1,7 @@
 //! Eq. 9: the broken-line fit of a power spectrum, and its frequency range.
 
+#[cfg(doc)]
+use super::fit_hdc;
 use super::{
     check_abscissa, check_ordinate, check_range, check_self_affine, check_slope_significant, fit_broken_line,
     in_range, BreakAt, Plateau, SelfAffineFit,
