@@ -32,6 +32,50 @@ def test_stub_signatures_match_binary_parameters() -> None:
         assert stub_params == list(sig.parameters), name
 
 
+def _stub_members(node: ast.ClassDef) -> set[str]:
+    names: set[str] = set()
+    for item in node.body:
+        if isinstance(item, ast.FunctionDef):
+            names.add(item.name)
+        elif isinstance(item, ast.AnnAssign) and isinstance(item.target, ast.Name):
+            names.add(item.target.id)
+    return {n for n in names if not n.startswith("_")}
+
+
+def test_stub_classes_have_the_binary_classes_methods_and_attributes() -> None:
+    for name, node in _stub_names().items():
+        if not isinstance(node, ast.ClassDef):
+            continue
+        cls = getattr(_core, name)
+        if isinstance(cls, type) and issubclass(cls, BaseException):
+            continue  # exception classes carry BaseException's members
+        binary = {n for n in vars(cls) if not n.startswith("_")}
+        stub = _stub_members(node)
+        assert stub == binary, (
+            f"{name}: only in stub {stub - binary}; only in binary {binary - stub}"
+        )
+
+
+def test_stub_method_signatures_match_binary_parameters() -> None:
+    for name, node in _stub_names().items():
+        if not isinstance(node, ast.ClassDef):
+            continue
+        cls = getattr(_core, name)
+        for item in node.body:
+            if not isinstance(item, ast.FunctionDef) or item.name.startswith("__"):
+                continue
+            if any(isinstance(d, ast.Name) and d.id == "property" for d in item.decorator_list):
+                continue
+            try:
+                sig = inspect.signature(getattr(cls, item.name))
+            except (TypeError, ValueError):
+                continue  # a builtin without a text signature
+            stub_params = [a.arg for a in item.args.args + item.args.kwonlyargs]
+            binary_params = [p for p in sig.parameters if p not in ("self", "cls", "$self")]
+            stub_params = [p for p in stub_params if p not in ("self", "cls")]
+            assert stub_params == binary_params, f"{name}.{item.name}"
+
+
 def test_py_typed_marker_ships() -> None:
     assert Path(rubbertrac_rs.__file__).with_name("py.typed").exists()
 

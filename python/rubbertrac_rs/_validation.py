@@ -16,7 +16,15 @@ from numpy.typing import NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 
-__all__ = ["as_float_array", "as_profiles", "positive", "finite", "positive_int", "MAX_ABS_HEIGHT"]
+__all__ = [
+    "as_float_array",
+    "as_profiles",
+    "real",
+    "positive",
+    "finite",
+    "positive_int",
+    "MAX_ABS_HEIGHT",
+]
 
 #: The defaults and limits the core owns (``rubbertrac_core``: tolerances.rs, error.rs,
 #: parallel.rs), read once: the Python layer declares none of its own.
@@ -89,11 +97,16 @@ def as_profiles(name: str, z: Any) -> NDArray[np.float64]:
     return arr
 
 
-def finite(name: str, value: Any) -> float:
-    """``value`` as a finite float."""
+def real(name: str, value: Any) -> float:
+    """``value`` as a float: a type conversion only, for arguments whose domain the core checks."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real | np.number):
         raise InvalidParameterError(f"{name} must be a real number, got {value!r}")
-    v = float(value)
+    return float(value)
+
+
+def finite(name: str, value: Any) -> float:
+    """``value`` as a finite float."""
+    v = real(name, value)
     if not math.isfinite(v):
         raise InvalidParameterError(f"{name} must be finite, got {v}")
     return v

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs._validation import as_profiles, finite, positive, positive_int
+from rubbertrac_rs._validation import as_profiles, finite, positive_int, real
 
 __all__ = ["HeightStatistics", "Summits", "height_distribution", "summits"]
 
@@ -129,29 +129,27 @@ def height_distribution(
     """
     arr = as_profiles("z", z)
     nbins = positive_int("bins", bins)
-    if nbins > 2**26:
-        raise InvalidParameterError(f"bins must be between 1 and 2**26, got {nbins}")
-    count, mean, sigma, skew, kurt = _core.height_moments(arr)
+    m = _core.height_moments(arr)
     raw_range = None
     if range is not None:
         lo, hi = _range_pair(range)
-        raw_range = (lo + mean, hi + mean)
-    edges, counts, density, outside = _core.height_histogram(arr, nbins, raw_range)
+        raw_range = (lo + m.mean, hi + m.mean)
+    h = _core.height_histogram(arr, nbins, raw_range)
     flat = arr.ravel()
-    samples = (flat[np.isfinite(flat)] - mean) / sigma
-    edges = edges - mean
-    for a in (edges, density, samples):
+    samples = (flat[np.isfinite(flat)] - m.mean) / m.sigma
+    edges = h.edges - m.mean
+    for a in (edges, h.density, samples):
         a.flags.writeable = False
     return HeightStatistics(
-        count=int(count),
-        mean=float(mean),
-        sigma=float(sigma),
-        skewness=float(skew),
-        kurtosis=float(kurt),
+        count=m.count,
+        mean=m.mean,
+        sigma=m.sigma,
+        skewness=m.skewness,
+        kurtosis=m.kurtosis,
         edges=edges,
-        density=density,
-        counts=counts.astype(np.int64),
-        outside=int(outside),
+        density=h.density,
+        counts=h.counts.astype(np.int64),
+        outside=h.outside,
         samples=samples,
     )
 
@@ -272,28 +270,16 @@ def summits(z: ArrayLike, dx: float, window: float) -> Summits:
     >>> s.count, s.window_samples
     (10, 100)
     """
-    arr = as_profiles("z", z)
-    dx = positive("dx", dx)
-    window = positive("window", window)
-    ratio = window / dx
-    if not ratio <= arr.shape[-1] + 1:  # also catches an overflowing (infinite) ratio
-        ratio = float("inf")
-    w_samples = round(ratio) if np.isfinite(ratio) else arr.shape[-1] + 1
-    if w_samples < 2 or w_samples > arr.shape[-1]:
-        raise InvalidParameterError(
-            f"window must span 2 to {arr.shape[-1]} samples (2·dx to the profile length "
-            f"{arr.shape[-1] * dx:.6g} m), got {window} m = {ratio:.4g} samples"
-        )
-    heights, mean_plane, sigma, scale, shift, w, windows, skipped = _core.summits(arr, dx, window)
-    heights.flags.writeable = False
+    r = _core.summits(as_profiles("z", z), real("dx", dx), real("window", window))
+    r.heights.flags.writeable = False
     return Summits(
-        heights=heights,
-        scale=float(scale),
-        shift=float(shift),
-        sigma=float(sigma),
-        mean_plane=float(mean_plane),
-        window=float(w * dx),
-        window_samples=int(w),
-        windows=int(windows),
-        skipped=int(skipped),
+        heights=r.heights,
+        scale=r.scale,
+        shift=r.shift,
+        sigma=r.sigma,
+        mean_plane=r.mean_plane,
+        window=r.window_samples * float(dx),
+        window_samples=r.window_samples,
+        windows=r.windows,
+        skipped=r.skipped,
     )

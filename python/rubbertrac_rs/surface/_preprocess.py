@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs._validation import CORE_LIMITS, as_profiles, finite, positive, positive_int
+from rubbertrac_rs._validation import CORE_LIMITS, as_profiles, positive_int, real
 
 __all__ = ["Despiked", "despike", "detrend"]
 
@@ -111,12 +111,12 @@ def detrend(
     return out.reshape(arr.shape)
 
 
-def _any_int(name: str, value: object, *, minimum: int) -> int:
-    """An integer ≥ ``minimum`` of any size: :func:`despike` clips its window and passes to
-    the profile, so a huge value means "the whole profile", not an error."""
+def _any_int(name: str, value: object) -> int:
+    """A non-negative integer of any size (the core checks the domain): :func:`despike` clips
+    its window and passes to the profile, so a huge value means "the whole profile"."""
     if isinstance(value, numbers.Integral) and not isinstance(value, bool) and int(value) > 2**62:
         return int(value)
-    return positive_int(name, value, minimum=minimum)
+    return positive_int(name, value, minimum=0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -245,29 +245,17 @@ def despike(
     (1, 700)
     """
     arr = as_profiles("z", z)
-    w = _any_int("window", window, minimum=3)
-    if w % 2 == 0:
-        raise InvalidParameterError(f"window must be an odd number of samples, got {w}")
-    k = positive("threshold", threshold)
-    f = finite("floor", floor)
-    if not 0.0 <= f <= 1.0:
-        raise InvalidParameterError(f"floor must lie in [0, 1], got {f}")
-    passes = _any_int("max_passes", max_passes, minimum=1)
-    cols = arr.shape[-1]
-    if cols < 3:
-        raise _core.InsufficientDataError(
-            f"z: rows of {cols} point{'s' if cols > 1 else ''} are too short to despike: the "
-            f"window (window={w}, clipped to the row length) needs at least 3 points per row"
-        )
-    # The core clips the window to a row's finite count; clip here too, so that any Python int
-    # fits the core's integer (the results are the same).
-    w_core = min(w, cols if cols % 2 else cols + 1)
-    out, mask, removed, used = _core.despike(arr, w_core, k, f, min(passes, arr.size))
+    w = _any_int("window", window)
+    k, f = real("threshold", threshold), real("floor", floor)
+    # Any Python int is accepted: the core clips the window to a row's finite count and stops
+    # after at most one pass per sample, so larger values are clipped to fit its integers.
+    passes = min(_any_int("max_passes", max_passes), arr.size)
+    r = _core.despike(arr, min(w, 2**62 + 1), k, f, passes)
     return Despiked(
-        z=out.reshape(arr.shape),
-        mask=mask.reshape(arr.shape),
-        removed=int(removed),
-        passes=int(used),
+        z=r.z.reshape(arr.shape),
+        mask=r.mask.reshape(arr.shape),
+        removed=r.removed,
+        passes=r.passes,
         window=w,
         threshold=k,
         floor=f,

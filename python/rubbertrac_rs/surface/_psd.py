@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs._validation import CORE_LIMITS, as_profiles, finite, positive, positive_int
+from rubbertrac_rs._validation import CORE_LIMITS, as_profiles, positive_int, real
 
 __all__ = ["PowerSpectrum", "power_spectrum"]
 
@@ -19,7 +19,6 @@ __all__ = ["PowerSpectrum", "power_spectrum"]
 PSD_MAX_GAP = int(CORE_LIMITS["psd_max_gap"])
 PSD_MAX_BRIDGED_FRACTION = CORE_LIMITS["psd_max_bridged_fraction"]
 
-_WINDOWS = ("boxcar", "hann", "hamming", "blackman")
 _DETRENDS = {
     "none": "none",
     None: "none",
@@ -170,47 +169,34 @@ def power_spectrum(
     True
     """
     arr = as_profiles("z", z)
-    dx = positive("dx", dx)
+    dx = real("dx", dx)
     n = arr.shape[-1]
     if method not in ("periodogram", "welch"):
         raise InvalidParameterError(f"method must be 'periodogram' or 'welch', got {method!r}")
     if window is None:
         window = "boxcar" if method == "periodogram" else "hann"
-    if window not in _WINDOWS:
-        raise InvalidParameterError(f"window must be one of {_WINDOWS}, got {window!r}")
-    if detrend not in _DETRENDS:
-        raise InvalidParameterError(
-            f"detrend must be one of 'mean', 'linear', 'none', got {detrend!r}"
-        )
-    trend = _DETRENDS[detrend]
+    trend: Any = (
+        _DETRENDS.get(detrend, detrend) if isinstance(detrend, str | bool | None) else detrend
+    )
     gap = positive_int("max_gap", max_gap, minimum=0)
-    frac = finite("max_bridged_fraction", max_bridged_fraction)
-    if not 0.0 <= frac <= 1.0:
-        raise InvalidParameterError(f"max_bridged_fraction must lie in [0, 1], got {frac}")
-    if n < 2:
-        raise _core.InsufficientDataError(f"z: a spectrum needs at least 2 points, got {n}")
-
+    frac = real("max_bridged_fraction", max_bridged_fraction)
     if method == "periodogram":
         if nperseg is not None or noverlap is not None:
             raise InvalidParameterError("nperseg and noverlap apply to method='welch' only")
-        f, psd, seg, skipped, bridged = _core.psd_periodogram(arr, dx, window, trend, gap, frac)
+        r = _core.psd_periodogram(arr, dx, window, trend, gap, frac)
         nps = n
     else:
-        nps = min(256, n) if nperseg is None else positive_int("nperseg", nperseg, minimum=2)
-        if nps > n:
-            raise InvalidParameterError(f"nperseg must be <= the profile length {n}, got {nps}")
+        nps = min(256, n) if nperseg is None else positive_int("nperseg", nperseg, minimum=0)
         nov = nps // 2 if noverlap is None else positive_int("noverlap", noverlap, minimum=0)
-        if nov >= nps:
-            raise InvalidParameterError(f"noverlap must be < nperseg = {nps}, got {nov}")
-        f, psd, seg, skipped, bridged = _core.psd_welch(arr, dx, nps, nov, window, trend, gap, frac)
+        r = _core.psd_welch(arr, dx, nps, nov, window, trend, gap, frac)
     return PowerSpectrum(
-        f=f,
-        psd=psd,
+        f=r.f,
+        psd=r.psd,
         method=method,
         window=window,
         nperseg=nps,
-        n_segments=seg,
-        n_skipped=skipped,
-        n_bridged=bridged,
+        n_segments=r.segments,
+        n_skipped=r.skipped,
+        n_bridged=r.bridged,
         dx=dx,
     )

@@ -415,13 +415,13 @@ def _normalised(heights: ArrayLike) -> tuple[NDArray[np.float64], float, float]:
     if finite_vals.size == 0:
         raise InvalidDataError(f"heights: all {flat.size} values are NaN")
     try:
-        _, mean, sigma, skew, kurt = _core.height_moments(finite_vals)
+        m = _core.height_moments(finite_vals)
     except (InvalidDataError, InsufficientDataError) as e:
         # The core names its argument z; the caller's is heights.
         raise type(e)(re.sub(r"^z\b", "heights", str(e))) from None
-    out = (finite_vals - mean) / sigma
+    out = (finite_vals - m.mean) / m.sigma
     out.flags.writeable = False
-    return out, float(skew), float(kurt)
+    return out, m.skewness, m.kurtosis
 
 
 def _heights_and_step(scan: Any, dx: float | None) -> tuple[NDArray[np.float64], float]:

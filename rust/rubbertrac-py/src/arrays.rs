@@ -4,7 +4,7 @@ use numpy::{PyReadonlyArray1, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use rubbertrac_core::surface::Profiles;
 
-use crate::errors::{to_py, InvalidDataError};
+use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
 
 /// A contiguous float64 array as a slice; the Python layer converts other layouts once.
 pub fn slice1<'a>(name: &str, a: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
@@ -33,4 +33,16 @@ pub fn profiles<'a>(name: &'static str, a: &'a PyReadonlyArrayDyn<'_, f64>) -> P
         }
     };
     Profiles::new(name, data, rows, cols).map_err(to_py)
+}
+
+/// The value of `choices` named by the string `value`, or an InvalidParameterError naming the
+/// argument `name`, the value and the choices (also for a value that is not a string).
+pub fn choice<T: Copy>(name: &str, value: &Bound<'_, PyAny>, choices: &[(&str, T)]) -> PyResult<T> {
+    let wanted = value.extract::<String>().ok();
+    if let Some(v) = choices.iter().find(|(k, _)| Some(*k) == wanted.as_deref()).map(|(_, v)| *v) {
+        return Ok(v);
+    }
+    let names: Vec<String> = choices.iter().map(|(k, _)| format!("'{k}'")).collect();
+    let shown = value.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
+    Err(InvalidParameterError::new_err(format!("{name} must be one of {}, got {shown}", names.join(", "))))
 }

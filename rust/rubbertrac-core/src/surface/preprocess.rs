@@ -557,10 +557,21 @@ fn sorted(mut v: Vec<usize>) -> Vec<usize> {
 /// * [`Error::InvalidData`] — every height NaN.
 pub fn despike(z: Profiles, options: &DespikeOptions) -> Result<Despiked> {
     options.check()?;
+    let cols = z.cols();
+    if cols < 3 {
+        return Err(Error::insufficient(
+            "z",
+            format!(
+                "rows of {cols} point{} are too short to despike: the window (window={}, clipped to \
+                 the row length) needs at least 3 points per row",
+                if cols > 1 { "s" } else { "" },
+                options.window
+            ),
+        ));
+    }
     if z.count_finite() == 0 {
         return Err(Error::data("z", format!("all {} heights are NaN (dropouts)", z.as_slice().len())));
     }
-    let cols = z.cols();
     let rows: Vec<&[f64]> = z.iter_rows().collect();
     let per_row: Vec<(Vec<usize>, usize)> =
         parallel::install(|| rows.par_iter().map(|row| despike_row(row, options)).collect());

@@ -225,6 +225,12 @@ fn averaged(
     require_all: bool,
 ) -> Result<Psd> {
     check_positive("dx", dx)?;
+    if z.cols() < 2 {
+        return Err(Error::insufficient(
+            "z",
+            format!("a spectrum needs at least 2 points, got {}", z.cols()),
+        ));
+    }
     if nperseg < 2 || nperseg > z.cols() {
         return Err(Error::parameter("nperseg", nperseg, "between 2 and the profile length"));
     }

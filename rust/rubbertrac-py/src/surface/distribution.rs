@@ -6,52 +6,111 @@ use pyo3::prelude::*;
 use rubbertrac_core::surface::{distribution, summits as core_summits};
 
 use crate::arrays::profiles;
-use crate::errors::{to_py, InvalidParameterError};
+use crate::errors::to_py;
 
-type Array<'py, T> = Bound<'py, PyArray1<T>>;
-type HistogramArrays<'py> = (Array<'py, f64>, Array<'py, u64>, Array<'py, f64>, usize);
-type SummitTuple<'py> = (Array<'py, f64>, f64, f64, f64, f64, usize, usize, usize);
+/// Moments of the finite heights (`rubbertrac_core::surface::distribution::Moments`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct HeightMoments {
+    /// Number of finite heights.
+    count: usize,
+    /// Mean (the mean plane), in the unit of the heights.
+    mean: f64,
+    /// Population standard deviation (ddof = 0).
+    sigma: f64,
+    /// Skewness.
+    skewness: f64,
+    /// Pearson kurtosis (3 for a Gaussian).
+    kurtosis: f64,
+}
 
-/// (count, mean, sigma, skewness, kurtosis) of the finite heights; Pearson kurtosis.
+/// Histogram density of the finite heights (`distribution::Histogram`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct HeightHistogram {
+    /// Bin edges (bins + 1), in the unit of the heights.
+    edges: Py<PyArray1<f64>>,
+    /// Heights per bin.
+    counts: Py<PyArray1<u64>>,
+    /// Probability density per bin.
+    density: Py<PyArray1<f64>>,
+    /// Finite heights outside an explicit range.
+    outside: usize,
+}
+
+/// Summits of windows of a profile or scan (`summits::Summits`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct SummitsResult {
+    /// Summit heights from the mean plane.
+    heights: Py<PyArray1<f64>>,
+    /// The mean plane.
+    mean_plane: f64,
+    /// rms of the finite heights about the mean plane.
+    sigma: f64,
+    /// Affine scale s = std(h)/σ.
+    scale: f64,
+    /// Affine shift z_0 = mean(h).
+    shift: f64,
+    /// Window length in samples.
+    window_samples: usize,
+    /// Complete windows examined.
+    windows: usize,
+    /// Windows without a summit (too few finite samples).
+    skipped: usize,
+}
+
+/// Moments of the finite heights; Pearson kurtosis.
 #[pyfunction]
-fn height_moments(py: Python<'_>, z: PyReadonlyArrayDyn<'_, f64>) -> PyResult<(usize, f64, f64, f64, f64)> {
+fn height_moments(py: Python<'_>, z: PyReadonlyArrayDyn<'_, f64>) -> PyResult<HeightMoments> {
     let p = profiles("z", &z)?;
     let m = py.detach(|| distribution::moments(p)).map_err(to_py)?;
-    Ok((m.count, m.mean, m.sigma, m.skewness, m.kurtosis))
+    Ok(HeightMoments {
+        count: m.count,
+        mean: m.mean,
+        sigma: m.sigma,
+        skewness: m.skewness,
+        kurtosis: m.kurtosis,
+    })
 }
 
-/// (edges, counts, density, outside) of the finite heights, `bins` equal bins over `range`.
+/// Histogram of the finite heights, `bins` equal bins over `range`.
 #[pyfunction]
 #[pyo3(signature = (z, bins, range=None))]
-fn height_histogram<'py>(
-    py: Python<'py>,
-    z: PyReadonlyArrayDyn<'py, f64>,
+fn height_histogram(
+    py: Python<'_>,
+    z: PyReadonlyArrayDyn<'_, f64>,
     bins: usize,
     range: Option<(f64, f64)>,
-) -> PyResult<HistogramArrays<'py>> {
+) -> PyResult<HeightHistogram> {
     let p = profiles("z", &z)?;
     let h = py.detach(|| distribution::histogram(p, bins, range)).map_err(to_py)?;
-    Ok((h.edges.into_pyarray(py), h.counts.into_pyarray(py), h.density.into_pyarray(py), h.outside))
+    Ok(HeightHistogram {
+        edges: h.edges.into_pyarray(py).unbind(),
+        counts: h.counts.into_pyarray(py).unbind(),
+        density: h.density.into_pyarray(py).unbind(),
+        outside: h.outside,
+    })
 }
 
-/// (heights, mean_plane, sigma, scale, shift, window_samples, windows, skipped): maxima over
-/// windows of `window` (same unit as `dx`).
+/// Maxima over windows of `window` (same unit as `dx`).
 #[pyfunction]
-fn summits<'py>(
-    py: Python<'py>,
-    z: PyReadonlyArrayDyn<'py, f64>,
-    dx: f64,
-    window: f64,
-) -> PyResult<SummitTuple<'py>> {
-    if !(dx.is_finite() && dx > 0.0) {
-        return Err(InvalidParameterError::new_err(format!("dx must be finite and > 0, got {dx}")));
-    }
+fn summits(py: Python<'_>, z: PyReadonlyArrayDyn<'_, f64>, dx: f64, window: f64) -> PyResult<SummitsResult> {
     let p = profiles("z", &z)?;
     let s = py.detach(|| core_summits::summits(p, dx, window)).map_err(to_py)?;
-    Ok((s.heights.into_pyarray(py), s.mean_plane, s.sigma, s.scale, s.shift, s.window, s.windows, s.skipped))
+    Ok(SummitsResult {
+        heights: s.heights.into_pyarray(py).unbind(),
+        mean_plane: s.mean_plane,
+        sigma: s.sigma,
+        scale: s.scale,
+        shift: s.shift,
+        window_samples: s.window,
+        windows: s.windows,
+        skipped: s.skipped,
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<HeightMoments>()?;
+    m.add_class::<HeightHistogram>()?;
+    m.add_class::<SummitsResult>()?;
     m.add_function(wrap_pyfunction!(height_moments, m)?)?;
     m.add_function(wrap_pyfunction!(height_histogram, m)?)?;
     m.add_function(wrap_pyfunction!(summits, m)?)?;

@@ -5,10 +5,23 @@ use pyo3::prelude::*;
 use rubbertrac_core::surface::hdc;
 use rubbertrac_core::surface::psd::{self, Detrend, DropoutPolicy, Window};
 
-use crate::arrays::profiles;
+use crate::arrays::{choice, profiles};
 use crate::errors::{to_py, InvalidParameterError};
 
-type PsdResult<'py> = (Array<'py, f64>, Array<'py, f64>, usize, usize, usize);
+/// A one-sided PSD and its bookkeeping (`rubbertrac_core::surface::psd::Psd`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct PsdResult {
+    /// Frequencies (cycles/m).
+    f: Py<PyArray1<f64>>,
+    /// One-sided PSD (m³).
+    psd: Py<PyArray1<f64>>,
+    /// Segments averaged.
+    segments: usize,
+    /// Segments skipped (an unbridged dropout).
+    skipped: usize,
+    /// Samples bridged by interpolation.
+    bridged: usize,
+}
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
 /// (lags in samples, or None for every lag 1..=len(cz); cz; count)
@@ -54,57 +67,45 @@ fn hdc_at<'py>(
     Ok(hdc_arrays(py, h))
 }
 
-fn window(name: &str) -> PyResult<Window> {
-    Ok(match name {
-        "boxcar" => Window::Boxcar,
-        "hann" => Window::Hann,
-        "hamming" => Window::Hamming,
-        "blackman" => Window::Blackman,
-        other => {
-            return Err(InvalidParameterError::new_err(format!(
-                "window must be one of 'boxcar', 'hann', 'hamming', 'blackman', got {other:?}"
-            )))
-        }
-    })
+const WINDOWS: [(&str, Window); 4] = [
+    ("boxcar", Window::Boxcar),
+    ("hann", Window::Hann),
+    ("hamming", Window::Hamming),
+    ("blackman", Window::Blackman),
+];
+const DETRENDS: [(&str, Detrend); 3] =
+    [("none", Detrend::None), ("mean", Detrend::Mean), ("linear", Detrend::Linear)];
+
+fn psd_result(py: Python<'_>, s: psd::Psd) -> PsdResult {
+    PsdResult {
+        f: s.freq.into_pyarray(py).unbind(),
+        psd: s.psd.into_pyarray(py).unbind(),
+        segments: s.segments,
+        skipped: s.skipped,
+        bridged: s.bridged,
+    }
 }
 
-fn detrend(name: &str) -> PyResult<Detrend> {
-    Ok(match name {
-        "none" => Detrend::None,
-        "mean" => Detrend::Mean,
-        "linear" => Detrend::Linear,
-        other => {
-            return Err(InvalidParameterError::new_err(format!(
-                "detrend must be one of 'none', 'mean', 'linear', got {other:?}"
-            )))
-        }
-    })
-}
-
-fn psd_result(py: Python<'_>, s: psd::Psd) -> PsdResult<'_> {
-    (s.freq.into_pyarray(py), s.psd.into_pyarray(py), s.segments, s.skipped, s.bridged)
-}
-
-/// (f, psd, segments, skipped, bridged): periodogram averaged over rows.
+/// The periodogram averaged over rows.
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
 fn psd_periodogram<'py>(
     py: Python<'py>,
     z: PyReadonlyArrayDyn<'py, f64>,
     dx: f64,
-    window_name: &str,
-    detrend_name: &str,
+    window_name: &Bound<'py, PyAny>,
+    detrend_name: &Bound<'py, PyAny>,
     max_gap: usize,
     max_bridged_fraction: f64,
-) -> PyResult<PsdResult<'py>> {
+) -> PyResult<PsdResult> {
     let p = profiles("z", &z)?;
-    let (w, d) = (window(window_name)?, detrend(detrend_name)?);
+    let (w, d) = (choice("window", window_name, &WINDOWS)?, choice("detrend", detrend_name, &DETRENDS)?);
     let policy = DropoutPolicy { max_gap, max_bridged_fraction };
     let s = py.detach(|| psd::periodogram(p, dx, w, d, policy)).map_err(to_py)?;
     Ok(psd_result(py, s))
 }
 
-/// (f, psd, segments, skipped, bridged): Welch average over segments of all rows.
+/// Welch's average over segments of all rows.
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
 fn psd_welch<'py>(
@@ -113,19 +114,20 @@ fn psd_welch<'py>(
     dx: f64,
     nperseg: usize,
     noverlap: usize,
-    window_name: &str,
-    detrend_name: &str,
+    window_name: &Bound<'py, PyAny>,
+    detrend_name: &Bound<'py, PyAny>,
     max_gap: usize,
     max_bridged_fraction: f64,
-) -> PyResult<PsdResult<'py>> {
+) -> PyResult<PsdResult> {
     let p = profiles("z", &z)?;
-    let (w, d) = (window(window_name)?, detrend(detrend_name)?);
+    let (w, d) = (choice("window", window_name, &WINDOWS)?, choice("detrend", detrend_name, &DETRENDS)?);
     let policy = DropoutPolicy { max_gap, max_bridged_fraction };
     let s = py.detach(|| psd::welch(p, dx, nperseg, noverlap, w, d, policy)).map_err(to_py)?;
     Ok(psd_result(py, s))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PsdResult>()?;
     m.add_function(wrap_pyfunction!(psd_periodogram, m)?)?;
     m.add_function(wrap_pyfunction!(psd_welch, m)?)?;
     m.add_function(wrap_pyfunction!(hdc_all, m)?)?;

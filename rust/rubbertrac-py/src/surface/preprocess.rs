@@ -33,7 +33,20 @@ fn detrend<'py>(
     Ok(out.into_pyarray(py))
 }
 
-/// (z, mask, removed, passes), flattened row-major: Hampel spike removal on the finite heights.
+/// Heights with the spikes set to NaN and their mask, flattened row-major.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct DespikeResult {
+    /// Heights, spikes NaN.
+    z: Py<PyArray1<f64>>,
+    /// True where a spike was removed.
+    mask: Py<PyArray1<bool>>,
+    /// Spikes removed.
+    removed: usize,
+    /// Passes run.
+    passes: usize,
+}
+
+/// Hampel spike removal on the finite heights.
 #[pyfunction]
 fn despike<'py>(
     py: Python<'py>,
@@ -42,14 +55,20 @@ fn despike<'py>(
     threshold: f64,
     floor: f64,
     max_passes: usize,
-) -> PyResult<(Array<'py, f64>, Array<'py, bool>, usize, usize)> {
+) -> PyResult<DespikeResult> {
     let p = profiles("z", &z)?;
     let options = DespikeOptions { window, threshold, floor, max_passes };
     let d = py.detach(|| preprocess::despike(p, &options)).map_err(to_py)?;
-    Ok((d.z.into_pyarray(py), d.mask.into_pyarray(py), d.removed, d.passes))
+    Ok(DespikeResult {
+        z: d.z.into_pyarray(py).unbind(),
+        mask: d.mask.into_pyarray(py).unbind(),
+        removed: d.removed,
+        passes: d.passes,
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<DespikeResult>()?;
     m.add_function(wrap_pyfunction!(detrend, m)?)?;
     m.add_function(wrap_pyfunction!(despike, m)?)?;
     Ok(())
