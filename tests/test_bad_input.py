@@ -2096,13 +2096,18 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     ),
     "brush_curve_tabulated.slip": (
         lambda a: _core.brush_curve_tabulated(
-            4000.0, 0.15, 0.2, 3e7, _LNP, -0.2 * (_LNP - _LNP[-1]), -0.2 * (_LNP - _LNP[-1]), 1, a
+            _core.TireGeometry(4000.0, 0.15, 0.2, 3e7),
+            _LNP,
+            -0.2 * (_LNP - _LNP[-1]),
+            -0.2 * (_LNP - _LNP[-1]),
+            1,
+            a,
         ),
         np.linspace(0.0, 1.0, 20),
     ),
     "brush_curve_tabulated.ln_pressure": (
         lambda a: _core.brush_curve_tabulated(
-            4000.0, 0.15, 0.2, 3e7, a, _LNP * 0, _LNP * 0, 1, _SL
+            _core.TireGeometry(4000.0, 0.15, 0.2, 3e7), a, _LNP * 0, _LNP * 0, 1, _SL
         ),
         np.log(np.geomspace(1.0, 2e5, 20)),
     ),

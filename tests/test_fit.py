@@ -124,7 +124,8 @@ def test_broken_line_reaches_the_exhaustive_optimum(c, b, frac, noise, n, flat_a
     u = np.minimum(x - xb, 0) if flat_above else np.maximum(x - xb, 0)
     y = c + slope * u + noise * rng.standard_normal(n)
     w = rng.uniform(0.5, 2.0, n)
-    c_r, b_r, xb_r, cov, _, rms, _ = _core.fit_broken_line(x, y, w, flat_above)
+    r = _core.fit_broken_line(x, y, w, flat_above)
+    c_r, b_r, xb_r, rms = r.c, r.b, r.x_break, r.rms_residual
     sse = rms**2 * w.sum()
     sse_ref, xb_ref, coef = broken_line_reference(x, y, w, flat_above)
     # The Rust scan + Brent refinement must reach the global optimum of the exhaustive search
@@ -141,7 +142,8 @@ def test_broken_line_covariance_is_gauss_newton():
     x = np.linspace(0.0, 4.0, 40)
     y = 1.0 + 1.2 * np.minimum(x - 2.5, 0) + 0.05 * rng.standard_normal(40)
     w = np.ones_like(x)
-    c, b, xb, cov, _, rms, at = _core.fit_broken_line(x, y, w, True)
+    r = _core.fit_broken_line(x, y, w, True)
+    c, b, xb, cov, at = r.c, r.b, r.x_break, r.covariance, r.break_at
     assert at == "interior"
     # Reference: J = ∂model/∂(c, b, x_b), cov = s² (JᵀJ)⁻¹, s² = SSE/(n − 3).
     u = np.minimum(x - xb, 0.0)

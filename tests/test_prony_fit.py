@@ -50,7 +50,8 @@ def nnls_problems(draw: st.DrawFn) -> tuple[NDArray[np.float64], NDArray[np.floa
 @given(nnls_problems())
 def test_nnls_matches_scipy_on_small_random_problems(problem: Any) -> None:
     a, b = problem
-    x, rnorm, _ = _core.nnls(a, b)
+    r = _core.nnls(a, b)
+    x, rnorm = r.x, r.residual_norm
     xs, rs = scipy_nnls(a, b)
     assert np.all(x >= 0.0)
     # the minimum of the residual is unique even where x is not (rank-deficient A)

@@ -278,7 +278,7 @@ def _calibrate_law(
             "tau_s_velocities: some node has no measured velocity near it (its column is 0)"
         )
     u = np.ascontiguousarray(xs / norms)
-    coef_u, _, _ = _core.nnls(u, np.ascontiguousarray(ys))
+    coef_u = _core.nnls(u, np.ascontiguousarray(ys)).x
     coef = coef_u / norms
     b, taus = float(coef[0]), coef[1:]
     if not b > 0:

@@ -85,18 +85,18 @@ def _fit_data(
 
 
 def _shift_fit(
-    names: tuple[str, ...], out: Any, t: NDArray[np.float64], la: NDArray[np.float64]
+    out: _core.LawFitResult, t: NDArray[np.float64], la: NDArray[np.float64]
 ) -> ShiftFit:
-    params, err, res, rms = out
+    res = out.residuals
     for a in (t, la, res):
         a.flags.writeable = False
     return ShiftFit(
-        dict(zip(names, params, strict=True)),
-        dict(zip(names, err, strict=True)),
+        dict(zip(out.names, out.params, strict=True)),
+        dict(zip(out.names, out.stderr, strict=True)),
         t,
         la,
         res,
-        float(rms),
+        out.rms,
         float(np.max(np.abs(res))),
     )
 
@@ -230,8 +230,9 @@ class WLF(_ShiftBase):
         """
         t, la, tr = _fit_data(temperature, log_at, t_ref)
         out = _core.fit_wlf(t, la, tr)
-        law = cls(out[0][0], out[0][1], tr)
-        object.__setattr__(law, "fitted", _shift_fit(("c1", "c2"), out, t, la))
+        c1, c2 = out.params
+        law = cls(c1, c2, tr)
+        object.__setattr__(law, "fitted", _shift_fit(out, t, la))
         return law
 
 
@@ -303,8 +304,9 @@ class Arrhenius(_ShiftBase):
         """
         t, la, tr = _fit_data(temperature, log_at, t_ref)
         out = _core.fit_arrhenius(t, la, tr)
-        law = cls(out[0][0], tr)
-        object.__setattr__(law, "fitted", _shift_fit(("activation_energy",), out, t, la))
+        (e_a,) = out.params
+        law = cls(e_a, tr)
+        object.__setattr__(law, "fitted", _shift_fit(out, t, la))
         return law
 
 

@@ -91,10 +91,11 @@ def as_slips(slip: ArrayLike) -> tuple[NDArray[np.float64], tuple[int, ...]]:
     return arr.reshape(-1), (() if np.ndim(slip) == 0 else arr.shape)
 
 
-def curve_from_arrays(
-    flat: NDArray[np.float64], shape: tuple[int, ...], out: tuple[Any, ...]
-) -> BrushCurve:
-    mu, force, aa, as_, sa = (np.asarray(a).reshape(shape) for a in out)
+def curve_from_arrays(flat: NDArray[np.float64], shape: tuple[int, ...], out: Any) -> BrushCurve:
+    """A BrushCurve of the shape of the slips from the kernel's ``CurveResult`` (or any object
+    with its five arrays)."""
+    fields = (out.mu, out.force, out.adhesion_ratio, out.sliding_ratio, out.adhesional_slip)
+    mu, force, aa, as_, sa = (np.asarray(a).reshape(shape) for a in fields)
     return BrushCurve(flat.reshape(shape), mu, force, aa, as_, sa)
 
 
@@ -235,28 +236,28 @@ class BrushTire:
     @property
     def p_m(self) -> float:
         """Peak pressure p_m = 3F_z/(2wl) in Pa (Eq. 25)."""
-        return self._kernel.derived()[0]
+        return self._kernel.peak_pressure
 
     peak_pressure = p_m
 
     @property
     def C_s(self) -> float:  # noqa: N802 - the paper's symbol
         """Slip stiffness C_s = w l² k_x/2 in N (Eq. 29) = dF_x/dS at S = 0 (Eq. 37)."""
-        return self._kernel.derived()[1]
+        return self._kernel.slip_stiffness
 
     slip_stiffness = C_s
 
     @property
     def critical_adhesional_slip(self) -> float:
         """S*_aC = 3μ_s F_z/C_s (Eq. 31)."""
-        return self._kernel.derived()[2]
+        return self._kernel.critical_adhesional_slip
 
     S_aC = critical_adhesional_slip
 
     @property
     def critical_slip(self) -> float:
         """S*_C = S*_aC/(1 + S*_aC) (Eq. 36): full sliding there when n = 0."""
-        return self._kernel.derived()[3]
+        return self._kernel.critical_slip
 
     S_C = critical_slip
 
@@ -294,8 +295,16 @@ class BrushTire:
         -------
         BrushPeak
         """
-        s, mu, aa, as_, interior, crit = self._kernel.peak()
-        return BrushPeak(s, mu, mu * self.load, aa, as_, interior, crit)
+        p = self._kernel.peak()
+        return BrushPeak(
+            p.slip,
+            p.mu,
+            p.mu * self.load,
+            p.adhesion_ratio,
+            p.sliding_ratio,
+            p.interior,
+            p.critical_slip,
+        )
 
 
 def _brush_tire(

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from types import SimpleNamespace
 from typing import Any, Literal
 
 import numpy as np
@@ -331,15 +332,15 @@ class GeneralBrushTire:
             )
         return p
 
-    def _run(self, flat: NDArray[np.float64]) -> tuple[Any, ...]:
-        g = (self.load, self.contact_length, self.width, self.kx)
+    def _run(self, flat: NDArray[np.float64]) -> Any:
+        g = self._geometry
         if self._table is not None:
             lk = np.log(self._table)
             _check_end_slope(self._ln_p, lk)
             ls = np.log(static_law(self._table, self.mu_s, self._ln_p, self.static_law))
-            return tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, 1, flat))
+            return _core.brush_curve_tabulated(g, self._ln_p, lk, ls, 1, flat)
         assert self._func is not None and self.vehicle_speed is not None
-        parts: list[tuple[Any, ...]] = []
+        parts: list[_core.CurveResult] = []
         for start in range(0, flat.size, SLIPS_PER_CALL):
             s = flat[start : start + SLIPS_PER_CALL]
             # S = 0 has no sliding zone: its row is never used; sample it at the smallest
@@ -355,8 +356,11 @@ class GeneralBrushTire:
             lk = np.ascontiguousarray(np.log(vals)).reshape(-1)
             st = static_law(vals, self.mu_s, self._ln_p, self.static_law)
             ls = np.ascontiguousarray(np.log(st)).reshape(-1)
-            parts.append(tuple(_core.brush_curve_tabulated(*g, self._ln_p, lk, ls, s.size, s)))
-        return tuple(np.concatenate([p[i] for p in parts]) for i in range(5))
+            parts.append(_core.brush_curve_tabulated(g, self._ln_p, lk, ls, s.size, s))
+        if len(parts) == 1:
+            return parts[0]
+        names = ("mu", "force", "adhesion_ratio", "sliding_ratio", "adhesional_slip")
+        return SimpleNamespace(**{k: np.concatenate([getattr(p, k) for p in parts]) for k in names})
 
     def curve(self, slip: ArrayLike) -> BrushCurve:
         """μ(S) and the split of the patch at every slip (Eqs. 18–27 with the general law).

@@ -130,10 +130,10 @@ def slip_shares(
     (s, v, r), shape = _broadcast(
         slip=slip, vehicle_speed=vehicle_speed, deformation_ratio=deformation_ratio
     )
-    vv, vd, vs, flag = _core.slip_shares(s, v, r)
+    o = _core.slip_shares(s, v, r)
     return SlipShares(
-        np.asarray(vv).reshape(shape),
-        np.asarray(vd).reshape(shape),
-        np.asarray(vs).reshape(shape),
-        np.asarray(flag).reshape(shape),
+        o.slip_velocity.reshape(shape),
+        o.deformation_velocity.reshape(shape),
+        o.sliding_velocity.reshape(shape),
+        o.deformation_only.reshape(shape),
     )

@@ -15,7 +15,6 @@ use crate::arrays::slice1;
 use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
 use crate::material::{MasterCurveKernel, ShiftFunction};
 
-type Array<'py> = Bound<'py, PyArray1<f64>>;
 /// A Prony series fitted by NNLS, by name: the series, the candidate relaxation times, the
 /// relative errors of G′ and G″ over the fitted points, the NNLS passes and the points.
 #[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
@@ -41,8 +40,32 @@ pub struct PronyFitResult {
     /// Frequencies fitted.
     n_points: usize,
 }
-/// (parameters, standard errors, residuals, rms).
-type LawTuple<'py> = (Vec<f64>, Vec<f64>, Array<'py>, f64);
+/// A shift law fitted to (T, log10 a_T): its parameters by name, their standard errors, the
+/// residuals and their rms.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct LawFitResult {
+    /// Parameter names: ("c1", "c2") for WLF, ("activation_energy",) for Arrhenius.
+    names: Vec<&'static str>,
+    /// Parameter values (c1, c2 K; or E_a J/mol), in the order of `names`.
+    params: Vec<f64>,
+    /// Their standard errors.
+    stderr: Vec<f64>,
+    /// Residuals of log10 a_T.
+    residuals: Py<PyArray1<f64>>,
+    /// rms of the residuals.
+    rms: f64,
+}
+
+/// The NNLS solution x ≥ 0 of min ‖A x − b‖.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct NnlsResult {
+    /// The solution.
+    x: Py<PyArray1<f64>>,
+    /// ‖A x − b‖.
+    residual_norm: f64,
+    /// Active-set passes.
+    iterations: usize,
+}
 /// Raw isotherms shifted into a master curve, by name: per isotherm (sorted as the core groups
 /// them) its temperature (°C), point count, log10 a_T, log10 b_T, mismatch and overlap; the
 /// anchor isotherm's index; the merged master curve (ω rad/s at T_ref, G′, G″ Pa) and how
@@ -73,13 +96,13 @@ pub struct IsothermShift {
     merged: Vec<usize>,
 }
 
-/// (x ≥ 0 minimising ‖A x − b‖, ‖A x − b‖, passes) for a C-contiguous float64 `a` (m × n).
+/// x ≥ 0 minimising ‖A x − b‖ for a C-contiguous float64 `a` (m × n).
 #[pyfunction]
 fn nnls<'py>(
     py: Python<'py>,
     a: PyReadonlyArray2<'py, f64>,
     b: PyReadonlyArray1<'py, f64>,
-) -> PyResult<(Array<'py>, f64, usize)> {
+) -> PyResult<NnlsResult> {
     let (m, n) = (a.shape()[0], a.shape()[1]);
     if !a.is_c_contiguous() {
         return Err(InvalidDataError::new_err("A: array must be C-contiguous float64"));
@@ -88,7 +111,11 @@ fn nnls<'py>(
         a.as_slice().map_err(|_| InvalidDataError::new_err("A: array must be C-contiguous float64"))?;
     let b = slice1("b", &b)?;
     let r = py.detach(|| fit::nnls_row_major(data, m, n, b)).map_err(to_py)?;
-    Ok((r.x.into_pyarray(py), r.residual_norm, r.iterations))
+    Ok(NnlsResult {
+        x: r.x.into_pyarray(py).unbind(),
+        residual_norm: r.residual_norm,
+        iterations: r.iterations,
+    })
 }
 
 /// A Prony series fitted by NNLS to a table master curve (sampled log-uniformly).
@@ -126,40 +153,46 @@ fn fit_law<'py>(
     log_at: &PyReadonlyArray1<'py, f64>,
     t_ref: f64,
     fit: fn(&[f64], &[f64], f64) -> rubbertrac_core::error::Result<LawFit>,
-) -> PyResult<LawTuple<'py>> {
+) -> PyResult<LawFitResult> {
     let (t, l) = (slice1("temperature", temperature)?, slice1("log_at", log_at)?);
     let f = py.detach(|| fit(t, l, t_ref)).map_err(to_py)?;
-    Ok(law_tuple(py, f))
+    Ok(law_result(py, f))
 }
 
-fn law_tuple(py: Python<'_>, f: LawFit) -> LawTuple<'_> {
-    let params = match f.shift {
-        Shift::Wlf { c1, c2, .. } => vec![c1, c2],
-        Shift::Arrhenius { activation_energy, .. } => vec![activation_energy],
-        _ => Vec::new(),
+fn law_result(py: Python<'_>, f: LawFit) -> LawFitResult {
+    let (names, params) = match f.shift {
+        Shift::Wlf { c1, c2, .. } => (vec!["c1", "c2"], vec![c1, c2]),
+        Shift::Arrhenius { activation_energy, .. } => (vec!["activation_energy"], vec![activation_energy]),
+        _ => (Vec::new(), Vec::new()),
     };
-    (params, f.stderr, f.residuals.into_pyarray(py), f.rms)
+    LawFitResult {
+        names,
+        params,
+        stderr: f.stderr,
+        residuals: f.residuals.into_pyarray(py).unbind(),
+        rms: f.rms,
+    }
 }
 
-/// WLF fitted to (T °C, log10 a_T) at fixed t_ref: ([c1, c2], [σ_c1, σ_c2], residuals, rms).
+/// WLF (c1, c2) fitted to (T °C, log10 a_T) at fixed t_ref.
 #[pyfunction]
 fn fit_wlf<'py>(
     py: Python<'py>,
     temperature: PyReadonlyArray1<'py, f64>,
     log_at: PyReadonlyArray1<'py, f64>,
     t_ref: f64,
-) -> PyResult<LawTuple<'py>> {
+) -> PyResult<LawFitResult> {
     fit_law(py, &temperature, &log_at, t_ref, fit::fit_wlf)
 }
 
-/// Arrhenius fitted to (T °C, log10 a_T) at fixed t_ref: ([E_a], [σ], residuals, rms).
+/// Arrhenius (E_a) fitted to (T °C, log10 a_T) at fixed t_ref.
 #[pyfunction]
 fn fit_arrhenius<'py>(
     py: Python<'py>,
     temperature: PyReadonlyArray1<'py, f64>,
     log_at: PyReadonlyArray1<'py, f64>,
     t_ref: f64,
-) -> PyResult<LawTuple<'py>> {
+) -> PyResult<LawFitResult> {
     fit_law(py, &temperature, &log_at, t_ref, fit::fit_arrhenius)
 }
 
@@ -221,6 +254,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nnls, m)?)?;
     m.add_class::<PronyFitResult>()?;
     m.add_class::<IsothermShift>()?;
+    m.add_class::<LawFitResult>()?;
+    m.add_class::<NnlsResult>()?;
     m.add_function(wrap_pyfunction!(fit_prony_table, m)?)?;
     m.add_function(wrap_pyfunction!(fit_wlf, m)?)?;
     m.add_function(wrap_pyfunction!(fit_arrhenius, m)?)?;

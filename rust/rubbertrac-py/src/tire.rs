@@ -13,19 +13,60 @@ use crate::arrays::slice1;
 use crate::errors::to_py;
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
-/// (mu, force, adhesion_ratio, sliding_ratio, adhesional_slip).
-/// (slip velocity, deformation velocity, sliding velocity, deformation_only).
-type SharesArrays<'py> = (Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, bool>);
-type CurveArrays<'py> = (Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, f64>, Array<'py, f64>);
 
-fn curve_arrays(py: Python<'_>, c: Curve) -> CurveArrays<'_> {
-    (
-        c.mu.into_pyarray(py),
-        c.force.into_pyarray(py),
-        c.adhesion_ratio.into_pyarray(py),
-        c.sliding_ratio.into_pyarray(py),
-        c.adhesional_slip.into_pyarray(py),
-    )
+/// A μ–slip curve (`rubbertrac_core::tire::Curve`), one value per slip.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct CurveResult {
+    /// μ = F_x/F_z.
+    mu: Py<PyArray1<f64>>,
+    /// F_x (N).
+    force: Py<PyArray1<f64>>,
+    /// Adhesion (stick) share α_a of the patch.
+    adhesion_ratio: Py<PyArray1<f64>>,
+    /// Sliding share α_s.
+    sliding_ratio: Py<PyArray1<f64>>,
+    /// Adhesional slip S_a = S/(1 − S) (Eq. 20).
+    adhesional_slip: Py<PyArray1<f64>>,
+}
+
+fn curve_result(py: Python<'_>, c: Curve) -> CurveResult {
+    CurveResult {
+        mu: c.mu.into_pyarray(py).unbind(),
+        force: c.force.into_pyarray(py).unbind(),
+        adhesion_ratio: c.adhesion_ratio.into_pyarray(py).unbind(),
+        sliding_ratio: c.sliding_ratio.into_pyarray(py).unbind(),
+        adhesional_slip: c.adhesional_slip.into_pyarray(py).unbind(),
+    }
+}
+
+/// The maximum of μ(S) (`rubbertrac_core::tire::Peak`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct PeakResult {
+    /// Slip of the maximum.
+    slip: f64,
+    /// μ there.
+    mu: f64,
+    /// Adhesion share there.
+    adhesion_ratio: f64,
+    /// Sliding share there.
+    sliding_ratio: f64,
+    /// Whether the maximum lies inside (0, 1).
+    interior: bool,
+    /// The critical slip, where it exists.
+    critical_slip: Option<f64>,
+}
+
+/// The velocities of Eq. 1 at broadcast points.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct SlipSharesResult {
+    /// Slip velocity v = S v_x (m/s).
+    slip_velocity: Py<PyArray1<f64>>,
+    /// Deformation share v_d (m/s).
+    deformation_velocity: Py<PyArray1<f64>>,
+    /// Sliding share v_s (m/s).
+    sliding_velocity: Py<PyArray1<f64>>,
+    /// True where the slip is taken up by deformation alone.
+    deformation_only: Py<PyArray1<bool>>,
 }
 
 /// A validated power-law brush tire (Eqs. 18–40).
@@ -52,24 +93,49 @@ impl BrushTireKernel {
             .map_err(to_py)
     }
 
-    /// (p_m in Pa, C_s in N, S*_aC, S*_C) (Eqs. 25, 29, 31, 36).
-    fn derived(&self) -> (f64, f64, f64, f64) {
-        let t = &self.inner;
-        (t.peak_pressure(), t.slip_stiffness(), t.critical_adhesional_slip(), t.critical_slip())
+    /// p_m = 3F_z/(2wl) (Eq. 25), Pa.
+    #[getter]
+    fn peak_pressure(&self) -> f64 {
+        self.inner.peak_pressure()
     }
 
-    /// (mu, force, adhesion_ratio, sliding_ratio, adhesional_slip) at every slip in [0, 1].
-    fn curve<'py>(&self, py: Python<'py>, slip: PyReadonlyArray1<'py, f64>) -> PyResult<CurveArrays<'py>> {
+    /// C_s = w l² k_x/2 (Eq. 29), N.
+    #[getter]
+    fn slip_stiffness(&self) -> f64 {
+        self.inner.slip_stiffness()
+    }
+
+    /// S*_aC = 3μ_s F_z/C_s (Eq. 31).
+    #[getter]
+    fn critical_adhesional_slip(&self) -> f64 {
+        self.inner.critical_adhesional_slip()
+    }
+
+    /// S*_C = S*_aC/(1 + S*_aC) (Eq. 36).
+    #[getter]
+    fn critical_slip(&self) -> f64 {
+        self.inner.critical_slip()
+    }
+
+    /// The curve at every slip in [0, 1].
+    fn curve(&self, py: Python<'_>, slip: PyReadonlyArray1<'_, f64>) -> PyResult<CurveResult> {
         let s = slice1("slip", &slip)?;
         let t = &self.inner;
         let c = py.detach(|| t.curve(s)).map_err(to_py)?;
-        Ok(curve_arrays(py, c))
+        Ok(curve_result(py, c))
     }
 
-    /// (slip, mu, adhesion_ratio, sliding_ratio, interior, critical_slip or None).
-    fn peak(&self) -> (f64, f64, f64, f64, bool, Option<f64>) {
+    /// The maximum of μ(S) (Eqs. 38–40 for n = 0).
+    fn peak(&self) -> PeakResult {
         let p = self.inner.peak();
-        (p.slip, p.mu, p.adhesion_ratio, p.sliding_ratio, p.interior, p.critical_slip)
+        PeakResult {
+            slip: p.slip,
+            mu: p.mu,
+            adhesion_ratio: p.adhesion_ratio,
+            sliding_ratio: p.sliding_ratio,
+            interior: p.interior,
+            critical_slip: p.critical_slip,
+        }
     }
 }
 
@@ -142,22 +208,19 @@ fn tire_f2_published<'py>(
     Ok(out.into_pyarray(py))
 }
 
-/// The brush curve of a tabulated law: ln p nodes, ln μ_k and ln μ_st as `rows` rows.
+/// The brush curve of a tabulated law on `geometry`: ln p nodes, ln μ_k and ln μ_st as `rows`
+/// rows.
 #[pyfunction]
-#[allow(clippy::too_many_arguments)]
 fn brush_curve_tabulated<'py>(
     py: Python<'py>,
-    load: f64,
-    contact_length: f64,
-    width: f64,
-    kx: f64,
+    geometry: &TireGeometry,
     ln_pressure: PyReadonlyArray1<'py, f64>,
     ln_mu_kinetic: PyReadonlyArray1<'py, f64>,
     ln_mu_static: PyReadonlyArray1<'py, f64>,
     rows: usize,
     slip: PyReadonlyArray1<'py, f64>,
-) -> PyResult<CurveArrays<'py>> {
-    let g = Geometry::new(load, contact_length, width, kx).map_err(to_py)?;
+) -> PyResult<CurveResult> {
+    let g = geometry.inner;
     let (lp, lk, ls) = (
         slice1("pressure", &ln_pressure)?,
         slice1("mu", &ln_mu_kinetic)?,
@@ -165,7 +228,7 @@ fn brush_curve_tabulated<'py>(
     );
     let s = slice1("slip", &slip)?;
     let c = py.detach(|| curve_tabulated(&g, lp, lk, ls, rows, s)).map_err(to_py)?;
-    Ok(curve_arrays(py, c))
+    Ok(curve_result(py, c))
 }
 
 /// S = (v_x − v_c)/v_x at broadcast points (each array of the common length or 1).
@@ -180,31 +243,34 @@ fn slip_from_speeds<'py>(
     Ok(out.into_pyarray(py))
 }
 
-/// (v, v_d, v_s, deformation_only) of Eq. 1 at broadcast points.
+/// The velocities of Eq. 1 at broadcast points.
 #[pyfunction]
 fn slip_shares<'py>(
     py: Python<'py>,
     slip: PyReadonlyArray1<'py, f64>,
     vehicle_speed: PyReadonlyArray1<'py, f64>,
     deformation_ratio: PyReadonlyArray1<'py, f64>,
-) -> PyResult<SharesArrays<'py>> {
+) -> PyResult<SlipSharesResult> {
     let (s, v, r) = (
         slice1("slip", &slip)?,
         slice1("vehicle_speed", &vehicle_speed)?,
         slice1("deformation_ratio", &deformation_ratio)?,
     );
     let o = py.detach(|| kinematics::slip_shares(s, v, r)).map_err(to_py)?;
-    Ok((
-        o.slip_velocity.into_pyarray(py),
-        o.deformation_velocity.into_pyarray(py),
-        o.sliding_velocity.into_pyarray(py),
-        o.deformation_only.into_pyarray(py),
-    ))
+    Ok(SlipSharesResult {
+        slip_velocity: o.slip_velocity.into_pyarray(py).unbind(),
+        deformation_velocity: o.deformation_velocity.into_pyarray(py).unbind(),
+        sliding_velocity: o.sliding_velocity.into_pyarray(py).unbind(),
+        deformation_only: o.deformation_only.into_pyarray(py).unbind(),
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<BrushTireKernel>()?;
     m.add_class::<TireGeometry>()?;
+    m.add_class::<CurveResult>()?;
+    m.add_class::<PeakResult>()?;
+    m.add_class::<SlipSharesResult>()?;
     m.add_function(wrap_pyfunction!(tire_f1, m)?)?;
     m.add_function(wrap_pyfunction!(tire_f2_published, m)?)?;
     m.add_function(wrap_pyfunction!(brush_curve_tabulated, m)?)?;

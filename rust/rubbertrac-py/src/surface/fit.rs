@@ -128,11 +128,26 @@ fn fit_psd<'py>(
     Ok(fit.into())
 }
 
-/// (c, b, x_break, covariance, n_flat, rms_residual, break_at).
-type LineTuple = (f64, f64, f64, [[f64; 3]; 3], usize, f64, &'static str);
+/// The broken-line least squares behind both fits (`rubbertrac_core::surface::fit::BrokenLine`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct BrokenLineResult {
+    /// Level of the flat segment.
+    c: f64,
+    /// Slope of the sloped segment.
+    b: f64,
+    /// Abscissa of the break.
+    x_break: f64,
+    /// Gauss–Newton covariance of (c, b, x_break).
+    covariance: [[f64; 3]; 3],
+    /// Points on the flat segment.
+    n_flat: usize,
+    /// Weighted rms residual.
+    rms_residual: f64,
+    /// Where the break lies: "interior", "low" or "high" (an end of the data).
+    break_at: &'static str,
+}
 
-/// The broken-line least squares behind both fits: (c, b, x_break, covariance 3×3, n_flat,
-/// rms_residual, break_at) with break_at "interior", "low" or "high".
+/// The broken-line least squares behind both fits.
 #[pyfunction]
 fn fit_broken_line<'py>(
     py: Python<'py>,
@@ -140,7 +155,7 @@ fn fit_broken_line<'py>(
     y: PyReadonlyArray1<'py, f64>,
     w: PyReadonlyArray1<'py, f64>,
     flat_above: bool,
-) -> PyResult<LineTuple> {
+) -> PyResult<BrokenLineResult> {
     let (x, y, w) = (slice1("x", &x)?, slice1("y", &y)?, slice1("w", &w)?);
     let plateau = if flat_above { Plateau::AboveBreak } else { Plateau::BelowBreak };
     let l = py.detach(|| fit::fit_broken_line(x, y, w, plateau)).map_err(to_py)?;
@@ -149,7 +164,15 @@ fn fit_broken_line<'py>(
         fit::BreakAt::LowEnd => "low",
         fit::BreakAt::HighEnd => "high",
     };
-    Ok((l.c, l.b, l.x_break, l.covariance, l.n_flat, l.rms_residual, at))
+    Ok(BrokenLineResult {
+        c: l.c,
+        b: l.b,
+        x_break: l.x_break,
+        covariance: l.covariance,
+        n_flat: l.n_flat,
+        rms_residual: l.rms_residual,
+        break_at: at,
+    })
 }
 
 fn spectrum(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<SelfAffineSpectrum> {
@@ -210,6 +233,7 @@ fn synth_corner(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<(f64
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SelfAffineFitResult>()?;
+    m.add_class::<BrokenLineResult>()?;
     m.add_function(wrap_pyfunction!(fit_hdc, m)?)?;
     m.add_function(wrap_pyfunction!(fit_psd, m)?)?;
     m.add_function(wrap_pyfunction!(fit_broken_line, m)?)?;
