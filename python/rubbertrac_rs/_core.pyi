@@ -328,19 +328,25 @@ def tread_deformation(
     material: MasterCurveKernel, points: list[NDArray[np.float64]]
 ) -> dict[str, NDArray[np.float64] | NDArray[np.bool_]]: ...
 
+# tau_s of Eq. 16 (Pa; velocities m/s)
+class ShearStrengthLaw:
+    @staticmethod
+    def constant(tau: float) -> ShearStrengthLaw: ...
+    @staticmethod
+    def table(velocity: NDArray[np.float64], tau: NDArray[np.float64]) -> ShearStrengthLaw: ...
+    @staticmethod
+    def per_point() -> ShearStrengthLaw: ...
+
 class FrictionKernel:
-    # track = (D, xi_perp, xi_par, sigma, summit_scale, summit_shift); tau_kind "constant"
-    # ([tau]) | "table" ([v..., tau...]) | "per_point" ([]); prefactor a name or None
+    # track = (D, xi_perp, xi_par, sigma, summit_scale, summit_shift); prefactor a name or c_H
     def __init__(
         self,
         track: tuple[float, float, float, float, float, float],
         distribution: HeightDistributionKernel,
         material: MasterCurveKernel,
-        tau_kind: str,
-        tau_values: NDArray[np.float64],
+        tau_s: ShearStrengthLaw,
         b: float,
-        prefactor: str | None,
-        prefactor_value: float,
+        prefactor: str | float,
         spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = "xi_perp",
         thermal: FlashKernel | None = None,
     ) -> None: ...

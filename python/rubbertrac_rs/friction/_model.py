@@ -21,7 +21,7 @@ from rubbertrac_rs._readings import (
     TIRE_PRESSURE_DECADES,
     TIRE_VELOCITY_NODES_PER_DECADE,
 )
-from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs._validation import as_float_array, finite, positive, real
 from rubbertrac_rs._warnings import DescriptorWarning
 from rubbertrac_rs.contact._gw import HeightDistribution
 from rubbertrac_rs.friction._thermal import FlashTemperature
@@ -301,28 +301,19 @@ class FrictionModel:
                 f"material must be a MasterCurve, got {type(material).__name__}"
             )
         bb = positive("b", b)
-        name: str | None
-        if isinstance(hysteresis_prefactor, str):
-            name, value = hysteresis_prefactor, 0.0
-        else:
-            name, value = None, positive("hysteresis_prefactor", hysteresis_prefactor)
+        name: str | None = hysteresis_prefactor if isinstance(hysteresis_prefactor, str) else None
+        prefactor = name if name is not None else real("hysteresis_prefactor", hysteresis_prefactor)
         self._tau_callable = None
         if callable(tau_s):
-            kind, values = "per_point", np.empty(0)
+            law = _core.ShearStrengthLaw.per_point()
             self._tau_callable = tau_s
         elif isinstance(tau_s, tuple | list) and len(tau_s) == 2:
-            v = as_float_array("tau_s velocities", tau_s[0], ndim=(1,))
-            t = as_float_array("tau_s values", tau_s[1], ndim=(1,))
-            if v.size != t.size:
-                raise InvalidDataError(
-                    f"tau_s: {v.size} velocities but {t.size} values in the table"
-                )
-            kind, values = "table", np.concatenate([v, t])
+            law = _core.ShearStrengthLaw.table(
+                as_float_array("tau_s velocities", tau_s[0], ndim=(1,)),
+                as_float_array("tau_s values", tau_s[1], ndim=(1,)),
+            )
         else:
-            tv = finite("tau_s", tau_s)
-            if tv < 0:
-                raise InvalidParameterError(f"tau_s must be >= 0 (Pa), got {tv}")
-            kind, values = "constant", np.array([tv])
+            law = _core.ShearStrengthLaw.constant(real("tau_s", tau_s))
         if tr.descriptor_model == "eq8":
             warnings.warn(
                 "FrictionModel: the track carries Eq. 8 (corner-fit) descriptors "
@@ -347,11 +338,9 @@ class FrictionModel:
             params,
             dist._kernel,
             material._kernel,
-            kind,
-            values,
+            law,
             bb,
-            name,
-            value,
+            prefactor,
             spectrum_length,
             None if thermal is None else thermal._kernel,
         )

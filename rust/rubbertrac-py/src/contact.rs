@@ -213,46 +213,58 @@ pub struct FrictionKernel {
     inner: FrictionModel,
 }
 
+/// The interfacial shear strength τ_s of Eq. 16, checked by the core: a constant, a table over
+/// sliding velocity, or values given per point at evaluation.
+#[pyclass(frozen, module = "rubbertrac_rs._core")]
+pub struct ShearStrengthLaw {
+    inner: ShearStrength,
+}
+
+#[pymethods]
+impl ShearStrengthLaw {
+    /// The same τ_s (Pa, finite, ≥ 0) at every velocity.
+    #[staticmethod]
+    fn constant(tau: f64) -> PyResult<Self> {
+        ShearStrength::constant(tau).map(|inner| ShearStrengthLaw { inner }).map_err(to_py)
+    }
+
+    /// τ_s (Pa) at velocities v (m/s), log–log PCHIP between them.
+    #[staticmethod]
+    fn table(velocity: PyReadonlyArray1<'_, f64>, tau: PyReadonlyArray1<'_, f64>) -> PyResult<Self> {
+        let (v, t) = (slice1("tau_s velocities", &velocity)?, slice1("tau_s values", &tau)?);
+        ShearStrength::table(v, t).map(|inner| ShearStrengthLaw { inner }).map_err(to_py)
+    }
+
+    /// τ_s given per point (`tau_points` of `FrictionKernel.evaluate`).
+    #[staticmethod]
+    fn per_point() -> Self {
+        ShearStrengthLaw { inner: ShearStrength::PerPoint }
+    }
+}
+
 #[pymethods]
 impl FrictionKernel {
-    /// The model. `track` = (D, ξ⊥, ξ∥, σ, s, z_0); `tau` = ("constant", [τ]) |
-    /// ("table", [v..., τ...]) | ("per_point", []); `prefactor` = name or None with
-    /// `prefactor_value`; `spectrum_length` the name of ℓ in Eq. 11.
+    /// The model. `track` = (D, ξ⊥, ξ∥, σ, s, z_0); `prefactor` = a name ("pi", "printed") or
+    /// a number c_H; `spectrum_length` the name of ℓ in Eq. 11.
     #[new]
-    #[pyo3(signature = (track, distribution, material, tau_kind, tau_values, b, prefactor, prefactor_value, spectrum_length="xi_perp", thermal=None))]
+    #[pyo3(signature = (track, distribution, material, tau_s, b, prefactor, spectrum_length="xi_perp", thermal=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         track: (f64, f64, f64, f64, f64, f64),
         distribution: PyRef<'_, HeightDistributionKernel>,
         material: PyRef<'_, MasterCurveKernel>,
-        tau_kind: &str,
-        tau_values: PyReadonlyArray1<'_, f64>,
+        tau_s: PyRef<'_, ShearStrengthLaw>,
         b: f64,
-        prefactor: Option<&str>,
-        prefactor_value: f64,
+        prefactor: &Bound<'_, PyAny>,
         spectrum_length: &str,
         thermal: Option<PyRef<'_, FlashKernel>>,
     ) -> PyResult<Self> {
         let tp = TrackParams::new(track.0, track.1, track.2, track.3, track.4, track.5).map_err(to_py)?;
-        let tv = slice1("tau_s", &tau_values)?;
-        let tau = match tau_kind {
-            "constant" if tv.len() == 1 => ShearStrength::constant(tv[0]),
-            "table" if tv.len() % 2 == 0 => {
-                let h = tv.len() / 2;
-                ShearStrength::table(&tv[..h], &tv[h..])
-            }
-            "per_point" => Ok(ShearStrength::PerPoint),
-            _ => Err(rubbertrac_core::Error::parameter(
-                "tau_s",
-                format!("{tau_kind:?} with {} values", tv.len()),
-                "a constant, a table or per-point values",
-            )),
-        }
-        .map_err(to_py)?;
-        let pf = match prefactor {
-            Some(name) => HysteresisPrefactor::parse(name),
-            None => HysteresisPrefactor::custom(prefactor_value),
+        let tau = tau_s.inner.clone();
+        let pf = match prefactor.extract::<String>() {
+            Ok(name) => HysteresisPrefactor::parse(&name),
+            Err(_) => HysteresisPrefactor::custom(prefactor.extract::<f64>()?),
         }
         .map_err(to_py)?;
         let ell = SpectrumLength::parse(spectrum_length).map_err(to_py)?;
@@ -356,6 +368,7 @@ fn tread_deformation<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<HeightDistributionKernel>()?;
+    m.add_class::<ShearStrengthLaw>()?;
     m.add_class::<FrictionKernel>()?;
     m.add_class::<FlashKernel>()?;
     m.add_function(wrap_pyfunction!(flash_defaults, m)?)?;
