@@ -9,6 +9,7 @@ from numpy.typing import ArrayLike
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._validation import as_float_array
 
 __all__ = ["FlashTemperature"]
@@ -24,7 +25,7 @@ def _number(name: str, value: Any) -> float:
     return float(value)
 
 
-class FlashTemperature:
+class FlashTemperature(Immutable):
     r"""Frictional heating of the contact: the flash temperature (docs/model.md §8).
 
     Pass it to :class:`FrictionModel` (``thermal=``) to evaluate μ_k at the contact temperature
@@ -131,6 +132,7 @@ class FlashTemperature:
 
     __slots__ = (
         "_kernel",
+        "_sealed",
         "contact_length",
         "heat_area",
         "road_conductivity",
@@ -212,12 +214,7 @@ class FlashTemperature:
         object.__setattr__(self, "contact_length", stored)
         object.__setattr__(self, "heat_area", heat_area)
         object.__setattr__(self, "_kernel", kernel)
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(f"FlashTemperature is immutable (cannot set {name!r})")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"FlashTemperature is immutable (cannot delete {name!r})")
+        self._seal()
 
     def _arguments(self) -> dict[str, Any]:
         return {
@@ -231,8 +228,8 @@ class FlashTemperature:
             "tolerance": self.tolerance,
         }
 
-    def __reduce__(self) -> tuple[Any, ...]:
-        return (_rebuild, (self._arguments(),))
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        return (FlashTemperature, (), self._arguments(), {})
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, FlashTemperature):
@@ -337,7 +334,3 @@ class FlashTemperature:
             [("velocity", velocity), ("contact_length", contact_length)]
         )
         return self._kernel.rubber_share(v, ell).reshape(shape)[()]
-
-
-def _rebuild(arguments: dict[str, Any]) -> FlashTemperature:
-    return FlashTemperature(**arguments)

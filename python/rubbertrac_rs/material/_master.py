@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._validation import as_float_array, finite
 from rubbertrac_rs.material import _fit
 from rubbertrac_rs.material._fit import IsothermFit, PronyFit
@@ -117,7 +118,7 @@ def _flat(a: NDArray[np.float64], shape: tuple[int, ...]) -> NDArray[np.float64]
     return np.ascontiguousarray(np.broadcast_to(a, shape)).reshape(-1)
 
 
-class MasterCurve:
+class MasterCurve(Immutable):
     """A viscoelastic master curve G*(ω, T) = G*(ω a_T(T), T_ref) in shear (docs/model.md §7).
 
     Build it with :meth:`from_table` (measured G′, G″, interpolated in log–log) or
@@ -192,12 +193,8 @@ class MasterCurve:
             fit=None,
             shift_factors=None,
         )
+        obj._seal()
         return obj
-
-    def _set(self, **attrs: Any) -> None:
-        """Sets attributes of a curve under construction (a curve is immutable once built)."""
-        for k, v in attrs.items():
-            object.__setattr__(self, k, v)
 
     def _then(self, step: str, *args: Any) -> MasterCurve:
         """A copy of this curve with its kernel passed through ``with_<step>(*args)``; the
@@ -238,18 +235,15 @@ class MasterCurve:
             return None
         return np.array(args[0]), np.array(args[1]), np.array(args[2])
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(
-            f"MasterCurve is immutable: cannot set {name!r} (build a new curve instead)"
-        )
-
-    def __reduce__(self) -> tuple[Any, ...]:
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
         public = {
             k: getattr(self, k) for k in ("payne", "strain_amplitude", "fit", "shift_factors")
         }
         return (
             _rebuild,
-            (self._recipe, self.t_ref, self.shift, self.kind, self.extrapolate, public),
+            (self._recipe, self.t_ref, self.shift, self.kind, self.extrapolate),
+            {},
+            public,
         )
 
     @property
@@ -751,7 +745,6 @@ def _rebuild(
     shift: Shift | None,
     kind: str,
     ext: bool,
-    public: dict[str, Any],
 ) -> MasterCurve:
     """A curve from its recipe (the constructor's arguments and the later steps): unpickling."""
     (base, args), *steps = recipe
@@ -759,6 +752,4 @@ def _rebuild(
     kernel = make(*args, None if shift is None else shift._kernel)
     for step, a in steps:
         kernel = getattr(kernel, f"with_{step}")(*a)
-    obj = MasterCurve._new(kernel, t_ref, shift, kind, ext, recipe)
-    obj._set(**public)
-    return obj
+    return MasterCurve._new(kernel, t_ref, shift, kind, ext, recipe)

@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._validation import as_float_array, finite, positive
 
 __all__ = ["WLF", "Arrhenius", "ShiftTable", "ShiftFit", "GAS_CONSTANT"]
@@ -101,18 +102,17 @@ def _shift_fit(
     )
 
 
-class _ShiftBase:
+class _ShiftBase(Immutable):
     """What every shift function has: ``log_at`` and ``with_reference``."""
 
     _kernel: _core.ShiftFunction
 
-    def __reduce__(self) -> tuple[Any, ...]:
-        # A law is rebuilt from its parameters (the compiled kernel is not picklable); how it
-        # was fitted travels as state.
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        # A law is rebuilt from its parameters; how it was fitted travels as state.
         import dataclasses
 
         args = tuple(getattr(self, f.name) for f in dataclasses.fields(self) if f.init)  # type: ignore[arg-type]
-        return (_restore_law, (type(self), args, getattr(self, "fitted", None)))
+        return (type(self), args, {}, {"fitted": getattr(self, "fitted", None)})
 
     def log_at(self, T: ArrayLike) -> Any:
         """log10 a_T at the temperatures ``T`` (°C), broadcasting like a NumPy ufunc.
@@ -136,7 +136,7 @@ class _ShiftBase:
         return _log_at(self._kernel, T)
 
 
-@dataclass(frozen=True)
+@dataclass(unsafe_hash=True)  # immutable by _ShiftBase (Immutable), sealed in __post_init__
 class WLF(_ShiftBase):
     r"""The Williams–Landel–Ferry shift function (docs/model.md §7).
 
@@ -186,6 +186,7 @@ class WLF(_ShiftBase):
         for name, v in (("c1", c1), ("c2", c2), ("t_ref", t_ref)):
             object.__setattr__(self, name, v)
         object.__setattr__(self, "_kernel", _core.ShiftFunction.wlf(c1, c2, t_ref))
+        self._seal()
 
     def with_reference(self, t_ref: float) -> WLF:
         """The same law referred to ``t_ref`` (°C): C₂' = C₂ + t_ref − T_ref, C₁' = C₁ C₂/C₂'.
@@ -236,7 +237,7 @@ class WLF(_ShiftBase):
         return law
 
 
-@dataclass(frozen=True)
+@dataclass(unsafe_hash=True)  # immutable by _ShiftBase (Immutable), sealed in __post_init__
 class Arrhenius(_ShiftBase):
     r"""The Arrhenius shift function (docs/model.md §7), usually above T_g + 100 K.
 
@@ -274,6 +275,7 @@ class Arrhenius(_ShiftBase):
         object.__setattr__(self, "activation_energy", ea)
         object.__setattr__(self, "t_ref", t_ref)
         object.__setattr__(self, "_kernel", _core.ShiftFunction.arrhenius(ea, t_ref))
+        self._seal()
 
     def with_reference(self, t_ref: float) -> Arrhenius:
         """The same E_a referred to ``t_ref`` (°C)."""
@@ -354,6 +356,7 @@ class ShiftTable(_ShiftBase):
         self.log10_at = np.array(p[n:])
         self.temperature.flags.writeable = False
         self.log10_at.flags.writeable = False
+        self._seal()
 
     @classmethod
     def _from_kernel(cls, kernel: _core.ShiftFunction) -> ShiftTable:
@@ -361,8 +364,8 @@ class ShiftTable(_ShiftBase):
         obj._init(kernel)
         return obj
 
-    def __reduce__(self) -> tuple[Any, ...]:
-        return (ShiftTable, (self.temperature.copy(), self.log10_at.copy()))
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        return (ShiftTable, (self.temperature.copy(), self.log10_at.copy()), {}, {})
 
     def with_reference(self, t_ref: float) -> ShiftTable:
         """The table less log10 a_T(t_ref), so that a_T(t_ref) = 1; ``t_ref`` inside the table."""
@@ -391,10 +394,3 @@ def as_shift(shift: Any) -> Shift | None:
         "shift must be None, a WLF, Arrhenius or ShiftTable, or a table (T, log10_aT) of two "
         f"arrays or an (n, 2) array; got {type(shift).__name__}"
     )
-
-
-def _restore_law(cls: type, args: tuple[Any, ...], fitted: Any) -> Any:
-    """A WLF or Arrhenius law from its parameters and fit (unpickling)."""
-    law = cls(*args)
-    object.__setattr__(law, "fitted", fitted)
-    return law

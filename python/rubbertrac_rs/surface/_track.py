@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import FRICTION_DESCRIPTORS, SUMMIT_WINDOW_DESCRIPTORS
 from rubbertrac_rs._validation import as_float_array, as_profiles, finite, positive, positive_int
 from rubbertrac_rs.surface._distribution import (
@@ -34,11 +35,10 @@ DEFAULT_SUMMIT_SCALE = 1.0
 #: Summit shift z_0 (m) of a track known only by its descriptors.
 DEFAULT_SUMMIT_SHIFT = 0.0
 
-_FROZEN = "_frozen"
 _DETREND_KINDS = ("mean", "linear", "polynomial", "plane")
 
 
-class Track:
+class Track(Immutable):
     r"""A road track for the friction model: (D, ξ⊥, ξ∥, φ, φ_s, s, z_0) of docs/model.md §3.
 
     Build one from measured heights with :meth:`from_scan` (everything measured), or from
@@ -174,7 +174,7 @@ class Track:
             samples, skew, kurt = None, 0.0, 3.0
         else:
             samples, skew, kurt = _normalised(heights)
-        self._set(
+        self._fill(
             D=d,
             xi_perp=xp,
             xi_par=xl,
@@ -192,16 +192,12 @@ class Track:
             paper_descriptors=None,
         )
 
-    def _set(self, *, descriptors: SelfAffine | None, **fields: Any) -> None:
-        for name, value in fields.items():
-            object.__setattr__(self, name, value)
-        object.__setattr__(self, "_descriptors", descriptors)
-        sigma_model = self.xi_perp / math.sqrt(2.0) if descriptors is None else descriptors.sigma
-        object.__setattr__(self, "sigma_descriptors", sigma_model)
-        object.__setattr__(self, _FROZEN, True)
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(f"Track is immutable: cannot set {name!r}")
+    def _fill(self, *, descriptors: SelfAffine | None, **fields: Any) -> None:
+        sigma_model = (
+            fields["xi_perp"] / math.sqrt(2.0) if descriptors is None else descriptors.sigma
+        )
+        self._set(**fields, _descriptors=descriptors, sigma_descriptors=sigma_model)
+        self._seal()
 
     @property
     def descriptors(self) -> SelfAffine:
@@ -210,7 +206,7 @@ class Track:
             from rubbertrac_rs.surface._fit import SelfAffine
 
             given = SelfAffine.from_descriptors(self.D, self.xi_perp, self.xi_par)
-            object.__setattr__(self, "_descriptors", given)
+            self._set(_descriptors=given)
             return given
         return self._descriptors
 
@@ -366,7 +362,7 @@ class Track:
             )
         peaks = summits(z, step, window)
         track = cls.__new__(cls)
-        track._set(
+        track._fill(
             D=float(fit.D),
             xi_perp=float(fit.xi_perp),
             xi_par=float(fit.xi_par),

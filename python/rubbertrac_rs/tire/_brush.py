@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._validation import as_float_array, finite, positive
 
 __all__ = ["BrushCurve", "BrushPeak", "BrushTire"]
@@ -99,7 +100,7 @@ def curve_from_arrays(flat: NDArray[np.float64], shape: tuple[int, ...], out: An
     return BrushCurve(flat.reshape(shape), mu, force, aa, as_, sa)
 
 
-class BrushTire:
+class BrushTire(Immutable):
     """A tire in the non-Amontons brush model with μ_k = μ_0 (p/p_m)^(−n) (Sect. 4).
 
     Parameters
@@ -164,7 +165,7 @@ class BrushTire:
     _kernel: _core.BrushTireKernel
 
     __slots__ = (
-        "_frozen",
+        "_sealed",
         "_kernel",
         "contact_length",
         "kx",
@@ -206,20 +207,11 @@ class BrushTire:
                 self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n
             ),
         )
-        object.__setattr__(self, "_frozen", True)
+        self._seal()
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        # The kernel is built from the parameters once: changing one afterwards would leave
-        # curve() computing the old tire. Build a new BrushTire instead.
-        if getattr(self, "_frozen", False):
-            raise AttributeError(f"BrushTire is immutable: cannot set {name!r}")
-        object.__setattr__(self, name, value)
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        return (
-            _brush_tire,
-            (self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n),
-        )
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        args = (self.load, self.contact_length, self.width, self.kx)
+        return (BrushTire, args, {"mu0": self.mu0, "mu_s": self.mu_s, "n": self.n}, {})
 
     def __repr__(self) -> str:
         return (
@@ -305,10 +297,3 @@ class BrushTire:
             p.interior,
             p.critical_slip,
         )
-
-
-def _brush_tire(
-    load: float, contact_length: float, width: float, kx: float, mu0: float, mu_s: float, n: float
-) -> BrushTire:
-    """A BrushTire from its parameters (unpickling)."""
-    return BrushTire(load, contact_length, width, kx, mu0=mu0, mu_s=mu_s, n=n)

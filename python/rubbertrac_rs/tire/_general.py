@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import (
     TIRE_STATIC_FIT_DECADES,
     TIRE_STATIC_LAW,
@@ -128,7 +129,7 @@ def _checked_values(name: str, values: Any, shape: tuple[int, ...], where: str) 
     return arr
 
 
-class GeneralBrushTire:
+class GeneralBrushTire(Immutable):
     """A brush tire whose local kinetic friction is any law μ(p) or μ(p, v_s) (docs/model.md §6).
 
     The geometry, stiffness, pressure distribution and slip are those of :class:`BrushTire`
@@ -269,14 +270,7 @@ class GeneralBrushTire:
             self._p, m_end = self._end_at_p_m(self._p, m)
             self._table = np.ascontiguousarray(m_end)
         self._ln_p = np.log(self._p)
-        self._frozen = True
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        # Derived quantities (p_m, the sampled nodes) are fixed at construction: changing a
-        # parameter afterwards would leave them stale. Build a new tire instead.
-        if getattr(self, "_frozen", False):
-            raise AttributeError(f"GeneralBrushTire is immutable: cannot set {name!r}")
-        object.__setattr__(self, name, value)
+        self._seal()
 
     @property
     def C_s(self) -> float:  # noqa: N802 - the paper's symbol
