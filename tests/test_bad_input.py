@@ -1451,6 +1451,7 @@ for _id, _kw, _name in [
     ("contact_length-unknown", {"contact_length": "sigma"}, "contact_length"),
     ("contact_length-negative", {"contact_length": -1e-3}, "contact_length"),
     ("heat_area-unknown", {"heat_area": "apparent"}, "heat_area"),
+    ("heat_area-real-with-xi_par", {"heat_area": "real"}, "heat_area"),
     ("tolerance-zero", {"tolerance": 0.0}, "tolerance"),
     ("rubber_conductivity-str", {"rubber_conductivity": "0.25"}, "rubber_conductivity"),
 ]:
@@ -2070,6 +2071,9 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
     ),
     "nnls.a": (lambda a: _core.nnls(a, _NNLS_B), _NNLS_A),
     "nnls.b": (lambda a: _core.nnls(_NNLS_A, a), _NNLS_B),
+    "fit_kraus.amplitude": (lambda a: _core.fit_kraus(a, np.ones(8), np.ones(8)), _KG),
+    "fit_kraus.storage": (lambda a: _core.fit_kraus(_KG, a, np.ones(8)), np.ones(8)),
+    "fit_kraus.loss": (lambda a: _core.fit_kraus(_KG, np.ones(8), a), np.ones(8)),
     "fit_wlf.temperature": (lambda a: _core.fit_wlf(a, _FL, 20.0), _FT),
     "fit_wlf.log_at": (lambda a: _core.fit_wlf(_FT, a, 20.0), _FL),
     "fit_arrhenius.temperature": (lambda a: _core.fit_arrhenius(a, _FL, 20.0), _FT),
@@ -2180,6 +2184,20 @@ def test_core_function_refuses_a_bad_array_or_reads_it_correctly(name: str, layo
     assert _same(got, want), f"_core.{func} misread a {layout} array"
 
 
+def _png_header_only(width: int, height: int) -> bytes:
+    """A PNG signature and an IHDR (RGBA, 8 bits) claiming width × height, then IEND."""
+    import struct
+    import zlib
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return (
+            struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+        )
+
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IEND", b"")
+
+
 #: Negative or out-of-range sizes and non-finite scalars, straight to the binding.
 CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "hdc_all-max_lag-negative": lambda: _core.hdc_all(Z2, -1),
@@ -2284,6 +2302,9 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "gw-distribution-none": lambda: _core.gw(1.5, np.zeros(2), None),
     "readings-extra-argument": lambda: _core.readings(1),
     "named_readings-extra-argument": lambda: _core.named_readings(1),
+    "decode_png-not-png": lambda: _core.decode_png(b"GIF89a"),
+    "decode_png-huge": lambda: _core.decode_png(_png_header_only(2**31 - 1, 2**31 - 1)),
+    "decode_png-no-data": lambda: _core.decode_png(_png_header_only(3, 2)),
     "minimize_scalar-nan-bracket": lambda: _core.minimize_scalar(abs, NAN, 1.0, 1e-8),
     "minimize_scalar-zero-xtol": lambda: _core.minimize_scalar(abs, -1.0, 1.0, 0.0),
 }

@@ -119,4 +119,11 @@ def test_the_python_layer_declares_no_default_of_its_own_but_reads_the_cores() -
     assert p["max_gap"].default == lim["psd_max_gap"]
     assert p["max_bridged_fraction"].default == lim["psd_max_bridged_fraction"]
     assert _validation.MAX_ABS_HEIGHT == lim["max_abs_height"]
+    named = dict(_core.named_readings())
+    fm = inspect.signature(rt.FrictionModel).parameters
+    assert fm["spectrum_length"].default == named["spectrum_length"]
+    assert fm["hysteresis_prefactor"].default == named["hysteresis_prefactor"]
+    th = inspect.signature(rt.FlashTemperature).parameters
+    assert th["contact_length"].default == named["thermal_contact_length"]
+    assert th["heat_area"].default == named["thermal_heat_area"]
     assert _threads.MAX_THREADS == lim["max_threads"]

@@ -371,6 +371,55 @@ class NnlsResult:
 
 def nnls(a: NDArray[np.float64], b: NDArray[np.float64]) -> NnlsResult: ...
 
+# the Payne effect: the Kraus model (amplitudes as fractions) and its fit to a strain sweep
+class KrausKernel:
+    def __init__(
+        self,
+        gamma_c: float,
+        storage_ratio: float,
+        loss_peak_ratio: float,
+        m: float,
+        reference_amplitude: float,
+    ) -> None: ...
+    def evaluate(
+        self,
+        quantity: Literal["storage_relative", "loss_relative", "storage_factor", "loss_factor"],
+        amplitude: NDArray[np.float64],
+    ) -> NDArray[np.float64]: ...
+
+class KrausFitResult:
+    @property
+    def gamma_c(self) -> float: ...
+    @property
+    def storage_ratio(self) -> float: ...
+    @property
+    def loss_peak_ratio(self) -> float: ...
+    @property
+    def m(self) -> float: ...
+    @property
+    def reference_amplitude(self) -> float: ...
+    @property
+    def storage_small(self) -> float: ...
+    @property
+    def storage_large(self) -> float: ...
+    @property
+    def loss_large(self) -> float: ...
+    @property
+    def loss_max(self) -> float: ...
+    @property
+    def storage_rms(self) -> float: ...
+    @property
+    def loss_rms(self) -> float: ...
+    @property
+    def n(self) -> int: ...
+
+def fit_kraus(
+    amplitude: NDArray[np.float64],
+    storage: NDArray[np.float64],
+    loss: NDArray[np.float64],
+    reference_amplitude: float | None = None,
+) -> KrausFitResult: ...
+
 # a Prony series fitted to a table curve, by name (Pa, s)
 class PronyFitResult:
     @property
@@ -552,3 +601,7 @@ def slip_shares(
     vehicle_speed: NDArray[np.float64],
     deformation_ratio: NDArray[np.float64],
 ) -> SlipSharesResult: ...
+
+# io: the image of `data` as a (height, width, channels) uint8 array (rubbertrac_core::io);
+# InvalidDataError whose message is the reason for a corrupt or oversized PNG
+def decode_png(data: bytes) -> NDArray[np.uint8]: ...

@@ -1,6 +1,22 @@
 """The readings and limits chosen in Python (the Rust core's are in readings.rs); both are
 listed together in ``rubbertrac_rs.READINGS``."""
 
+from typing import Literal, cast
+
+from rubbertrac_rs import _core
+
+#: The core's named readings (readings.rs ``named()``), the defaults of the Python signatures
+#: that choose one: read here, declared nowhere in Python.
+_CORE_NAMED = dict(_core.named_readings())
+DEFAULT_SPECTRUM_LENGTH = cast(
+    Literal["xi_perp", "xi_par", "sigma"], _CORE_NAMED["spectrum_length"]
+)
+DEFAULT_HYSTERESIS_PREFACTOR = _CORE_NAMED["hysteresis_prefactor"]
+DEFAULT_THERMAL_CONTACT_LENGTH = cast(
+    Literal["xi_par", "lambda_min"], _CORE_NAMED["thermal_contact_length"]
+)
+DEFAULT_THERMAL_HEAT_AREA = cast(Literal["nominal", "real"], _CORE_NAMED["thermal_heat_area"])
+
 #: [reading] The descriptor set Track.from_scan gives the friction chain (docs/model.md §1):
 #: the spectrum-consistent one, the C_z fit implied by Eq. 9 (Eqs. 11–17 consume the track's
 #: spectrum). The Eq. 8 corner fit is kept beside it for reporting (Track.paper_descriptors).

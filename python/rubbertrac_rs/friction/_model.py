@@ -15,6 +15,8 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._readings import (
+    DEFAULT_HYSTERESIS_PREFACTOR,
+    DEFAULT_SPECTRUM_LENGTH,
     TIRE_FLOOR_PRESSURE_RATIO,
     TIRE_MIN_HOLDING_RATIO,
     TIRE_MIN_SLIDING_VELOCITY,
@@ -55,7 +57,6 @@ _FLOAT_FIELDS = (
     "temperature_rise",
 )
 _BOOL_FIELDS = ("confined", "solved", "extrapolated")
-_SPECTRUM_LENGTHS = ("xi_perp", "xi_par", "sigma")
 
 
 @dataclass(frozen=True, eq=False)
@@ -282,8 +283,8 @@ class FrictionModel:
         *,
         tau_s: Any,
         b: float = 1.0,
-        hysteresis_prefactor: str | float = "pi",
-        spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = "xi_perp",
+        hysteresis_prefactor: str | float = DEFAULT_HYSTERESIS_PREFACTOR,
+        spectrum_length: Literal["xi_perp", "xi_par", "sigma"] = DEFAULT_SPECTRUM_LENGTH,
         thermal: FlashTemperature | None = None,
     ) -> None:
         tr = _as_track(track)
@@ -291,10 +292,9 @@ class FrictionModel:
             raise InvalidParameterError(
                 f"thermal must be a FlashTemperature or None, got {type(thermal).__name__}"
             )
-        if not (isinstance(spectrum_length, str) and spectrum_length in _SPECTRUM_LENGTHS):
+        if not isinstance(spectrum_length, str):
             raise InvalidParameterError(
-                f"spectrum_length must be one of {', '.join(map(repr, _SPECTRUM_LENGTHS))}, "
-                f"got {spectrum_length!r}"
+                f"spectrum_length must be 'xi_perp', 'xi_par' or 'sigma', got {spectrum_length!r}"
             )
         if not isinstance(material, MasterCurve):
             raise InvalidParameterError(

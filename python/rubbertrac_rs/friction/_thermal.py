@@ -10,13 +10,12 @@ from numpy.typing import ArrayLike
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
+from rubbertrac_rs._readings import DEFAULT_THERMAL_CONTACT_LENGTH, DEFAULT_THERMAL_HEAT_AREA
 from rubbertrac_rs._validation import as_float_array
 
 __all__ = ["FlashTemperature"]
 
 _DEFAULTS = dict(_core.flash_defaults())
-_CONTACT_LENGTHS = ("xi_par", "lambda_min")
-_HEAT_AREAS = ("nominal", "real")
 
 
 def _number(name: str, value: Any) -> float:
@@ -161,8 +160,8 @@ class FlashTemperature(Immutable):
         *,
         road_conductivity: float | None = None,
         road_heat_capacity: float = _DEFAULTS["road_heat_capacity"],
-        contact_length: Literal["xi_par", "lambda_min"] | float = "xi_par",
-        heat_area: Literal["nominal", "real"] = "nominal",
+        contact_length: Literal["xi_par", "lambda_min"] | float = DEFAULT_THERMAL_CONTACT_LENGTH,
+        heat_area: Literal["nominal", "real"] = DEFAULT_THERMAL_HEAT_AREA,
         tolerance: float = _DEFAULTS["tolerance"],
     ) -> None:
         kc = None if road_conductivity is None else _number("road_conductivity", road_conductivity)
@@ -170,26 +169,13 @@ class FlashTemperature(Immutable):
             road_effusivity = _DEFAULTS["road_effusivity"]
         eff = None if road_effusivity is None else _number("road_effusivity", road_effusivity)
         if isinstance(contact_length, str):
-            if contact_length not in _CONTACT_LENGTHS:
-                raise InvalidParameterError(
-                    "contact_length must be 'xi_par', 'lambda_min' or a length in metres, "
-                    f"got {contact_length!r}"
-                )
             name, length = contact_length, 0.0
             stored: str | float = contact_length
         else:
             name, length = None, _number("contact_length", contact_length)
             stored = length
-        if not (isinstance(heat_area, str) and heat_area in _HEAT_AREAS):
+        if not isinstance(heat_area, str):
             raise InvalidParameterError(f"heat_area must be 'nominal' or 'real', got {heat_area!r}")
-        if heat_area == "real" and contact_length == "xi_par":
-            # the real contact is made of spots far smaller than ξ∥: its flux q/(A_c/A_0) held
-            # for the time ξ∥/v of a macro-asperity overstates ΔT by orders of magnitude
-            raise InvalidParameterError(
-                "heat_area='real' needs the size of the real contact spots as contact_length "
-                "('lambda_min' or a length in metres), got contact_length='xi_par' (the "
-                "macro-asperity scale, which goes with heat_area='nominal')"
-            )
         values = {
             "rubber_conductivity": _number("rubber_conductivity", rubber_conductivity),
             "rubber_heat_capacity": _number("rubber_heat_capacity", rubber_heat_capacity),

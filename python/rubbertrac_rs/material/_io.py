@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._tokens import NAN_TOKENS, BadToken, classify, decode, to_floats
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.material._shift import ShiftTable
 
@@ -262,34 +263,22 @@ def _unit_of(path: Path | None, role: str, column: str, unit: str) -> tuple[str,
 
 
 def _is_number(s: Any) -> bool:
-    if isinstance(s, int | float):
-        return True
-    try:
-        float(str(s).strip().replace(",", "."))
-        return True
-    except ValueError:
-        return False
+    """A number (a comma read as a decimal mark), as a header row is told from a data row."""
+    return isinstance(s, int | float) or classify(str(s).strip(), frozenset(), True) is True
 
 
 def _to_float(path: Path | None, column: str, values: Sequence[Any], decimal_comma: bool) -> Any:
-    out = np.empty(len(values))
-    for i, v in enumerate(values):
-        if isinstance(v, int | float):
-            out[i] = float(v)
-            continue
-        s = str(v).strip()
-        if decimal_comma:
-            s = s.replace(",", ".")
-        if s == "" or s.lower() in ("nan", "na", "n/a"):
-            out[i] = np.nan
-            continue
-        try:
-            out[i] = float(s)
-        except ValueError:
-            raise DmaFormatError(
-                f"{path}: column {column!r}, data row {i + 1}: {v!r} is not a number"
-            ) from None
-    return out
+    """The cells of a column as float64: numbers as they are, text by the shared tokenizer
+    (a dropout token of :data:`~rubbertrac_rs._tokens.NAN_TOKENS` is NaN, refused later by
+    :func:`_check_column` with its row)."""
+    tokens = [repr(float(v)) if isinstance(v, int | float) else str(v).strip() for v in values]
+    try:
+        return to_floats(tokens, NAN_TOKENS, decimal_comma)[0]
+    except BadToken as e:
+        raise DmaFormatError(
+            f"{path}: column {column!r}, data row {e.index + 1}: {values[e.index]!r} is not a "
+            "number"
+        ) from None
 
 
 def _check_column(path: Path, role: str, column: str, v: NDArray[np.float64]) -> None:
@@ -309,10 +298,7 @@ def _check_column(path: Path, role: str, column: str, v: NDArray[np.float64]) ->
 
 
 def _read_text(path: Path, delimiter: str | None) -> tuple[list[list[str]], bool]:
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError:
-        text = path.read_text(encoding="latin-1")
+    text = decode(path.read_bytes())
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     if not lines:
         raise DmaFormatError(f"{path}: no data (empty file)")
@@ -591,9 +577,10 @@ def load_shift_factors(path: str | Path, *, delimiter: str | None = None) -> Shi
     Raises
     ------
     DmaFormatError
-        Missing file or columns, non-numeric cells, an unknown temperature unit.
+        Missing file or columns, non-numeric, empty (a dropout token) or non-finite cells, an
+        unknown temperature unit; the message names the file, the column and the data row.
     InvalidDataError
-        Repeated temperatures or non-finite values (as :class:`ShiftTable`).
+        Repeated temperatures, temperatures below absolute zero (as :class:`ShiftTable`).
     """
     p = Path(path)
     if not p.is_file():
@@ -610,7 +597,10 @@ def load_shift_factors(path: str | Path, *, delimiter: str | None = None) -> Shi
     offset = 0.0
     if unit_row is not None:
         offset = _unit_of(p, "temperature", rows[0][it], unit_row[it])[2]
-    t = _to_float(p, rows[0][it], [r[it] for r in data], decimal_comma) + offset
+    t = _to_float(p, rows[0][it], [r[it] for r in data], decimal_comma)
     la = _to_float(p, rows[0][il], [r[il] for r in data], decimal_comma)
+    _check_column(p, "temperature", rows[0][it], t)
+    _check_column(p, "shift factor", rows[0][il], la)
+    t = t + offset
     o = np.argsort(t)
     return ShiftTable(t[o], la[o])

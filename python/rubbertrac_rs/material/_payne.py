@@ -16,45 +16,27 @@ J. D. Ulmer, Rubber Chem. Technol. 69 (1996) 15.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import partial
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
+from rubbertrac_rs._core import InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._validation import as_float_array
 
 __all__ = ["Kraus", "KrausFit"]
 
 
-def _amplitudes(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    a = as_float_array(name, value)
-    if np.ndim(value) == 0:
-        a = a.reshape(())
-    bad = ~(np.isfinite(a) & (a >= 0.0))
-    if bad.any():
-        i = int(np.flatnonzero(bad.ravel())[0])
-        raise InvalidDataError(
-            f"{name}: value {a.ravel()[i]!r} at index {i}; strain amplitudes must be finite "
-            "and >= 0 (a fraction: 0.01 is 1 %)"
-        )
-    return a
-
-
-def _scalar(name: str, value: Any, lo: float, hi: float, lo_open: bool, what: str) -> float:
+def _scalar(name: str, value: Any) -> float:
     try:
-        v = float(value)
+        return float(value)
     except (TypeError, ValueError):
         raise InvalidParameterError(f"{name} must be a real number, got {value!r}") from None
-    ok = np.isfinite(v) and (v > lo if lo_open else v >= lo) and v <= hi
-    if not ok:
-        raise InvalidParameterError(f"{name} must be {what}, got {value!r}")
-    return v
 
 
-class Kraus:
+class Kraus(Immutable):
     r"""The Kraus model of the Payne effect, in relative form.
 
     With x = γ/γ_c, the storage and loss moduli relative to their small-amplitude values are
@@ -102,38 +84,49 @@ class Kraus:
         m: float = 0.5,
         reference_amplitude: float = 0.0,
     ) -> None:
-        self.gamma_c = _scalar("gamma_c", gamma_c, 0.0, np.inf, True, "finite and > 0")
-        self.storage_ratio = _scalar("storage_ratio", storage_ratio, 0.0, 1.0, True, "in (0, 1]")
-        self.loss_peak_ratio = _scalar(
-            "loss_peak_ratio", loss_peak_ratio, 1.0, np.inf, False, "finite and >= 1"
-        )
-        self.m = _scalar("m", m, 0.0, 5.0, True, "in (0, 5]")
-        self.reference_amplitude = _scalar(
-            "reference_amplitude", reference_amplitude, 0.0, np.inf, False, "finite and >= 0"
-        )
+        args = [
+            _scalar(n, v)
+            for n, v in (
+                ("gamma_c", gamma_c),
+                ("storage_ratio", storage_ratio),
+                ("loss_peak_ratio", loss_peak_ratio),
+                ("m", m),
+                ("reference_amplitude", reference_amplitude),
+            )
+        ]
+        self._kernel = _core.KrausKernel(*args)
+        self.gamma_c, self.storage_ratio, self.loss_peak_ratio, self.m = args[:4]
+        self.reference_amplitude = args[4]
+        self._seal()
 
-    def _x(self, gamma: NDArray[np.float64]) -> tuple[Any, Any]:
-        x = gamma / self.gamma_c
-        return x**self.m, x ** (2.0 * self.m)
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        kwargs = {
+            "storage_ratio": self.storage_ratio,
+            "loss_peak_ratio": self.loss_peak_ratio,
+            "m": self.m,
+            "reference_amplitude": self.reference_amplitude,
+        }
+        return (Kraus, (self.gamma_c,), kwargs, {})
+
+    def _map(self, method: Any, amplitude: ArrayLike) -> Any:
+        a = as_float_array("amplitude", amplitude)
+        return self._kernel.evaluate(method, a.reshape(-1)).reshape(np.shape(amplitude))[()]
 
     def storage_relative(self, amplitude: ArrayLike) -> Any:
         """G′(γ)/G′_0 at the strain amplitudes γ (fractions ≥ 0), between r and 1."""
-        xm, x2m = self._x(_amplitudes("amplitude", amplitude))
-        r = self.storage_ratio
-        return (r + (1.0 - r) / (1.0 + x2m))[()]
+        return self._map("storage_relative", amplitude)
 
     def loss_relative(self, amplitude: ArrayLike) -> Any:
         """G″(γ)/G″_∞ at the strain amplitudes γ, between 1 and q (at γ = γ_c)."""
-        xm, x2m = self._x(_amplitudes("amplitude", amplitude))
-        return (1.0 + 2.0 * (self.loss_peak_ratio - 1.0) * xm / (1.0 + x2m))[()]
+        return self._map("loss_relative", amplitude)
 
     def storage_factor(self, amplitude: ArrayLike) -> Any:
         """G′(γ)/G′(γ_ref): the factor on a master curve measured at ``reference_amplitude``."""
-        return self.storage_relative(amplitude) / self.storage_relative(self.reference_amplitude)
+        return self._map("storage_factor", amplitude)
 
     def loss_factor(self, amplitude: ArrayLike) -> Any:
         """G″(γ)/G″(γ_ref): the factor on a master curve measured at ``reference_amplitude``."""
-        return self.loss_relative(amplitude) / self.loss_relative(self.reference_amplitude)
+        return self._map("loss_factor", amplitude)
 
     @classmethod
     def fit(
@@ -148,8 +141,8 @@ class Kraus:
 
         For fixed (γ_c, m) both equations are linear in their moduli (G′_0, G′_∞ and
         G″_∞, G″_max), solved by least squares in relative residuals; (log γ_c, m) is found
-        by a grid search refined by nested Brent minimisations. Moduli may be in any unit
-        (only ratios are kept).
+        by a grid search refined by nested Brent minimisations (in the Rust core). Moduli may
+        be in any unit (only ratios are kept).
 
         Parameters
         ----------
@@ -174,89 +167,30 @@ class Kraus:
         InsufficientDataError
             Fewer than 5 distinct amplitudes.
         """
-        g = _amplitudes("amplitude", amplitude).ravel()
-        sp = as_float_array("storage", storage).ravel()
-        lo = as_float_array("loss", loss).ravel()
-        if not (g.size == sp.size == lo.size):
-            raise InvalidDataError(
-                f"amplitude, storage, loss: lengths {g.size}, {sp.size}, {lo.size} differ"
-            )
-        for name, v in (("amplitude", g), ("storage", sp), ("loss", lo)):
-            bad = ~(np.isfinite(v) & (v > 0))
-            if bad.any():
-                i = int(np.flatnonzero(bad)[0])
-                raise InvalidDataError(f"{name}: value {v[i]!r} at index {i}; must be > 0")
-        if np.unique(g).size < 5:
-            raise InsufficientDataError(
-                f"amplitude: {np.unique(g).size} distinct amplitudes; the Kraus fit needs >= 5"
-            )
-        gref = float(g.min()) if reference_amplitude is None else reference_amplitude
-
-        def solve(lgc: float, m: float) -> tuple[float, NDArray[np.float64]]:
-            x = g / 10.0**lgc
-            h = 1.0 / (1.0 + x ** (2 * m))
-            k = 2.0 * x**m / (1.0 + x ** (2 * m))
-            # G′ = a + b h (a = G′_∞, b = G′_0 − G′_∞); G″ = c + d k (c = G″_∞,
-            # d = G″_max − G″_∞); relative residuals: divide each row by the measurement.
-            A1 = np.stack([np.ones_like(h), h], axis=1) / sp[:, None]
-            A2 = np.stack([np.ones_like(k), k], axis=1) / lo[:, None]
-            p1 = np.linalg.lstsq(A1, np.ones_like(sp), rcond=None)[0]
-            p2 = np.linalg.lstsq(A2, np.ones_like(lo), rcond=None)[0]
-            r = np.concatenate([A1 @ p1 - 1.0, A2 @ p2 - 1.0])
-            return float(r @ r), np.concatenate([p1, p2])
-
-        lgs = np.linspace(np.log10(g.min()) - 1.0, np.log10(g.max()) + 1.0, 41)
-        ms = np.linspace(0.2, 2.0, 37)
-        cost = np.array([[solve(a, b)[0] for b in ms] for a in lgs])
-        ij = np.unravel_index(np.argmin(cost), cost.shape)
-        lgc, m = float(lgs[ij[0]]), float(ms[ij[1]])
-        # Refine by coordinate-wise Brent minimisations (the core's) on shrinking intervals.
-        da, dm = float(lgs[1] - lgs[0]), float(ms[1] - ms[0])
-
-        def by_lgc(x: float, m: float) -> float:
-            return solve(x, m)[0]
-
-        def by_m(x: float, lgc: float) -> float:
-            return solve(lgc, x)[0]
-
-        for _ in range(4):
-            lgc = _core.minimize_scalar(partial(by_lgc, m=m), lgc - da, lgc + da, 1e-10)[0]
-            lo_m, hi_m = max(m - dm, 0.05), min(m + dm, 5.0)
-            m = _core.minimize_scalar(partial(by_m, lgc=lgc), lo_m, hi_m, 1e-10)[0]
-            da, dm = da / 3, dm / 3
-        best = (lgc, m)
-        c, p = solve(*best)
-        a, b, cc, d = p
-        g0, ginf, lmax = a + b, a, cc + d
-        # A flat sweep is a valid "no Payne effect" (r = 1, q = 1 to rounding); a G′ that
-        # rises or a G″ with a minimum is not the Kraus shape.
-        tol = 1e-9
-        if not (g0 > 0 and 0 < ginf <= g0 * (1 + tol) and cc > 0 and lmax >= cc * (1 - tol)):
-            raise InvalidDataError(
-                "storage, loss: the sweep does not have the Kraus shape (G′ falling to a "
-                f"plateau, G″ with a maximum): fitted G′_0 = {g0:.4g}, G′_∞ = {ginf:.4g}, "
-                f"G″_∞ = {cc:.4g}, G″_max = {lmax:.4g}"
-            )
-        model = cls(
-            10.0 ** best[0],
-            storage_ratio=min(ginf / g0, 1.0),
-            loss_peak_ratio=max(lmax / cc, 1.0),
-            m=best[1],
-            reference_amplitude=gref,
+        f = _core.fit_kraus(
+            as_float_array("amplitude", amplitude).ravel(),
+            as_float_array("storage", storage).ravel(),
+            as_float_array("loss", loss).ravel(),
+            None
+            if reference_amplitude is None
+            else _scalar("reference_amplitude", reference_amplitude),
         )
-        n = g.size
-        x = g / model.gamma_c
-        fit_sp = ginf + (g0 - ginf) / (1 + x ** (2 * model.m))
-        fit_lo = cc + 2 * (lmax - cc) * x**model.m / (1 + x ** (2 * model.m))
+        model = cls(
+            f.gamma_c,
+            storage_ratio=f.storage_ratio,
+            loss_peak_ratio=f.loss_peak_ratio,
+            m=f.m,
+            reference_amplitude=f.reference_amplitude,
+        )
         return KrausFit(
             model,
-            float(g0),
-            float(ginf),
-            float(cc),
-            float(lmax),
-            float(np.sqrt(np.mean((fit_sp / sp - 1) ** 2))),
-            float(np.sqrt(np.mean((fit_lo / lo - 1) ** 2))),
-            n,
+            f.storage_small,
+            f.storage_large,
+            f.loss_large,
+            f.loss_max,
+            f.storage_rms,
+            f.loss_rms,
+            f.n,
         )
 
     def __repr__(self) -> str:

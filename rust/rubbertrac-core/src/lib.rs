@@ -14,6 +14,7 @@
 //! * [`contact`] — Greenwood–Williamson functions (Eq. 14), load → gap (Eq. 13), λ_min (Eq. 15),
 //!   real contact area (Eq. 17), penetration (Eq. 12).
 //! * [`friction`] — μ_hys (Eq. 11), μ_adh (Eq. 16), μ_k (Eq. 10) over friction maps.
+//! * [`io`] — decoding of the images that come with scans (the PNG mask of an x3p file).
 //! * [`readings`] — every reading docs/model.md chose for an ambiguity of the paper, in one place.
 //! * [`tire`] — the non-Amontons brush model: μ–slip curves (Sect. 4, Eqs. 18–42) and slip
 //!   kinematics (Eq. 1).
@@ -26,6 +27,7 @@ pub mod contact;
 pub mod error;
 mod fft;
 pub mod friction;
+pub mod io;
 pub mod material;
 mod numerics;
 pub mod parallel;

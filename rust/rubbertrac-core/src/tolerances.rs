@@ -526,3 +526,34 @@ pub const GW_GAUSS_DEEP_T: f64 = -30.0;
 /// Most terms of that series (each term is ~2j/t² of the previous; 60 terms reach rounding at
 /// t = −30 for any n ≥ 0).
 pub const GW_GAUSS_DEEP_MAX_TERMS: usize = 60;
+
+/// The Kraus fit (`material::payne::fit_kraus`) needs at least this many distinct amplitudes
+/// (four parameters of the two curves plus one of scatter).
+pub const KRAUS_MIN_AMPLITUDES: usize = 5;
+
+/// Its grid search in log10 γ_c spans the measured amplitudes widened by this many decades at
+/// each end, in [`KRAUS_GRID_LGC`] nodes.
+pub const KRAUS_GRID_DECADES: f64 = 1.0;
+
+/// Nodes of the grid in log10 γ_c.
+pub const KRAUS_GRID_LGC: usize = 41;
+
+/// The grid in the exponent m: [`KRAUS_GRID_M_RANGE`] in this many nodes.
+pub const KRAUS_GRID_M: usize = 37;
+
+/// Range of the grid in m (carbon-black filled rubbers: 0.5–0.6; Ulmer 1996).
+pub const KRAUS_GRID_M_RANGE: (f64, f64) = (0.2, 2.0);
+
+/// The refinement never leaves this range of m.
+pub const KRAUS_M_BOUNDS: (f64, f64) = (0.05, 5.0);
+
+/// Rounds of coordinate-wise Brent minimisation (in log10 γ_c, then m) after the grid, each
+/// on a third of the previous interval.
+pub const KRAUS_REFINE_ROUNDS: usize = 4;
+
+/// Tolerance of each Brent minimisation of the refinement (xtol·(1 + |x|)).
+pub const KRAUS_XTOL: f64 = 1e-10;
+
+/// A fitted sweep has the Kraus shape when G′_∞ ≤ G′_0 (1 + this) and G″_max ≥ G″_∞ (1 − this):
+/// a flat sweep ("no Payne effect") fits to rounding.
+pub const KRAUS_SHAPE_TOL: f64 = 1e-9;

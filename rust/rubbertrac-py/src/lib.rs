@@ -10,8 +10,10 @@ use pyo3::prelude::*;
 mod arrays;
 mod contact;
 mod errors;
+mod io;
 mod material;
 mod material_fit;
+mod payne;
 mod surface;
 mod tire;
 
@@ -92,6 +94,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     material::register(m)?;
     contact::register(m)?;
     material_fit::register(m)?;
+    payne::register(m)?;
     tire::register(m)?;
+    io::register(m)?;
     Ok(())
 }

@@ -141,7 +141,10 @@ pub struct FlashTemperature {
 }
 
 impl FlashTemperature {
-    /// Checked: the tolerance finite and > 0 (the bodies are checked by [`Body::new`]).
+    /// Checked: the tolerance finite and > 0 (the bodies are checked by [`Body::new`]); the real
+    /// contact area as the heated area needs the size of the real spots as the contact length
+    /// (not ξ∥: its flux q/(A_c/A_0) held for the time ξ∥/v of a macro-asperity would overstate
+    /// ΔT by orders of magnitude).
     pub fn new(
         rubber: Body,
         road: Body,
@@ -150,6 +153,15 @@ impl FlashTemperature {
         tolerance: f64,
     ) -> Result<Self> {
         crate::error::check_positive("tolerance", tolerance)?;
+        if heat_area == HeatArea::Real && contact_length == ContactLength::XiPar {
+            return Err(Error::parameter(
+                "heat_area",
+                "'real' with contact_length='xi_par' (the macro-asperity scale, which goes with \
+                 heat_area='nominal')",
+                "'nominal', or 'real' with the size of the real contact spots as contact_length \
+                 ('lambda_min' or a length in metres)",
+            ));
+        }
         Ok(FlashTemperature { rubber, road, contact_length, heat_area, tolerance })
     }
 

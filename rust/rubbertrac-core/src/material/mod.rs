@@ -14,6 +14,7 @@
 
 pub mod fit;
 pub mod isotherms;
+pub mod payne;
 pub mod prony;
 pub mod shift;
 pub mod table;

@@ -97,3 +97,13 @@ fn a_contact_temperature_beyond_the_material_is_refused_naming_the_point() {
     let msg = e.to_string();
     assert!(matches!(e, Error::NoConvergence { .. }) && msg.contains("point 1"), "{msg}");
 }
+
+#[test]
+fn the_real_area_needs_a_spot_size_not_the_macro_asperity_scale() {
+    let f = flash();
+    let e = FlashTemperature::new(f.rubber, f.road, ContactLength::XiPar, HeatArea::Real, 1e-10).unwrap_err();
+    assert!(e.to_string().starts_with("heat_area must be"), "{e}");
+    for l in [ContactLength::LambdaMin, ContactLength::Fixed(1e-5)] {
+        assert!(FlashTemperature::new(f.rubber, f.road, l, HeatArea::Real, 1e-10).is_ok());
+    }
+}
