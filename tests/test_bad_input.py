@@ -2034,6 +2034,7 @@ _NNLS_A = np.array([[1.0, 2.0, 0.5], [0.3, 1.0, 2.0], [2.0, 0.1, 1.0], [1.0, 1.0
 _NNLS_B = np.array([1.0, -2.0, 3.0, 0.5])
 _TABLE_KERNEL = _core.MasterCurveKernel.table(_PW, _PG1, _PG2, False, 0.0)
 _LNP = np.log(np.geomspace(1.0, 2e5, 20))
+_GEO = _core.TireGeometry(4000.0, 0.15, 0.2, 3e7)
 _SL = np.linspace(0.0, 1.0, 20)
 
 CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
@@ -2098,21 +2099,12 @@ CORE_ARRAY_CALLS: dict[str, tuple[Callable[[Any], Any], np.ndarray]] = {
         lambda a: _core.slip_shares(a, np.array([20.0]), np.array([0.05])),
         np.linspace(0.0, 1.0, 20),
     ),
-    "brush_curve_tabulated.slip": (
-        lambda a: _core.brush_curve_tabulated(
-            _core.TireGeometry(4000.0, 0.15, 0.2, 3e7),
-            _LNP,
-            -0.2 * (_LNP - _LNP[-1]),
-            -0.2 * (_LNP - _LNP[-1]),
-            1,
-            a,
-        ),
+    "brush_curve_general.slip": (
+        lambda a: _core.brush_curve_general(_GEO, _LNP, -0.2 * _LNP, 1, a, 1.2, "scaled"),
         np.linspace(0.0, 1.0, 20),
     ),
-    "brush_curve_tabulated.ln_pressure": (
-        lambda a: _core.brush_curve_tabulated(
-            _core.TireGeometry(4000.0, 0.15, 0.2, 3e7), a, _LNP * 0, _LNP * 0, 1, _SL
-        ),
+    "brush_curve_general.ln_pressure": (
+        lambda a: _core.brush_curve_general(_GEO, a, _LNP * 0, 1, _SL, 1.2, "scaled"),
         np.log(np.geomspace(1.0, 2e5, 20)),
     ),
 }
@@ -2209,18 +2201,26 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "BrushTireKernel-load-negative": lambda: _core.BrushTireKernel(
         -1.0, 0.15, 0.2, 3e7, 1.0, 1.0, 0.2
     ),
-    "brush_curve_tabulated-rows-wrong": lambda: _core.brush_curve_tabulated(
-        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP * 0, _LNP * 0, 3, _SL
+    "brush_curve_general-rows-wrong": lambda: _core.brush_curve_general(
+        _GEO, _LNP, _LNP * 0, 3, _SL, 1.2, "scaled"
     ),
-    "brush_curve_tabulated-rows-huge": lambda: _core.brush_curve_tabulated(
-        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP * 0, _LNP * 0, 2**63, _SL
+    "brush_curve_general-rows-huge": lambda: _core.brush_curve_general(
+        _GEO, _LNP, _LNP * 0, 2**63, _SL, 1.2, "scaled"
     ),
-    "brush_curve_tabulated-lengths": lambda: _core.brush_curve_tabulated(
-        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP[:5] * 0, _LNP * 0, 1, _SL
+    "brush_curve_general-lengths": lambda: _core.brush_curve_general(
+        _GEO, _LNP, _LNP[:5] * 0, 1, _SL, 1.2, "scaled"
     ),
-    "brush_curve_tabulated-ln-mu-nan": lambda: _core.brush_curve_tabulated(
-        4000.0, 0.15, 0.2, 3e7, _LNP, _LNP * NAN, _LNP * 0, 1, _SL
+    "brush_curve_general-ln-mu-nan": lambda: _core.brush_curve_general(
+        _GEO, _LNP, _LNP * NAN, 1, _SL, 1.2, "scaled"
     ),
+    "brush_curve_general-static-law-unknown": lambda: _core.brush_curve_general(
+        _GEO, _LNP, _LNP * 0, 1, _SL, 1.2, "kinetic"
+    ),
+    "brush_curve_general-mu_s-zero": lambda: _core.brush_curve_general(
+        _GEO, _LNP, _LNP * 0, 1, _SL, 0.0, "scaled"
+    ),
+    "general_peak-points-few": lambda: _core.general_peak(lambda s: None, 4, 1e-10),
+    "general_peak-xtol-big": lambda: _core.general_peak(lambda s: None, 100, 0.5),
     "hdc_at-lag-huge": lambda: _core.hdc_at(Z2, np.array([2**62], np.int64)),
     "hdc_at-lags-unsorted": lambda: _core.hdc_at(Z2, np.array([3, 1], np.int64)),
     "psd_periodogram-dx-nan": lambda: _core.psd_periodogram(Z2, NAN, "boxcar", "mean", 8, 0.1),

@@ -1,7 +1,7 @@
 """Type stub of the compiled module ``rubbertrac_rs._core`` (hand-written; checked in tests)."""
 
 from collections.abc import Callable
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -573,15 +573,22 @@ def tire_f2_published(
     alpha_s: NDArray[np.float64], gamma: float, n: float
 ) -> NDArray[np.float64]: ...
 
-# ln p nodes, ln mu_kinetic and ln mu_static of `rows` rows (1 or one per slip), row-major
-def brush_curve_tabulated(
+# ln p nodes and ln mu_kinetic of `rows` rows (1 or one per slip), row-major; the static law
+# derived in the core by the reading `static_law` with mu_s at p_m
+def brush_curve_general(
     geometry: TireGeometry,
     ln_pressure: NDArray[np.float64],
     ln_mu_kinetic: NDArray[np.float64],
-    ln_mu_static: NDArray[np.float64],
     rows: int,
     slip: NDArray[np.float64],
+    mu_s: float,
+    static_law: str,
 ) -> CurveResult: ...
+
+# the maximum of mu(S) of the curve f(slips) -> object with mu, adhesion_ratio, sliding_ratio
+def general_peak(
+    f: Callable[[NDArray[np.float64]], Any], points: int, xtol: float
+) -> PeakResult: ...
 def slip_from_speeds(
     vehicle_speed: NDArray[np.float64], tread_base_speed: NDArray[np.float64]
 ) -> NDArray[np.float64]: ...

@@ -16,6 +16,10 @@ DEFAULT_THERMAL_CONTACT_LENGTH = cast(
     Literal["xi_par", "lambda_min"], _CORE_NAMED["thermal_contact_length"]
 )
 DEFAULT_THERMAL_HEAT_AREA = cast(Literal["nominal", "real"], _CORE_NAMED["thermal_heat_area"])
+#: The static law of the general brush tire and its constants live in the core (readings.rs
+#: StaticLaw, TIRE_STATIC_FIT_DECADES, TIRE_STATIC_MAX_EXPONENT; docs/model.md §6).
+DEFAULT_TIRE_STATIC_LAW = cast(Literal["load_exponent", "scaled"], _CORE_NAMED["tire_static_law"])
+TIRE_STATIC_FIT_DECADES = dict(_core.readings())["tire_static_fit_decades"]
 
 #: [reading] The descriptor set Track.from_scan gives the friction chain (docs/model.md §1):
 #: the spectrum-consistent one, the C_z fit implied by Eq. 9 (Eqs. 11–17 consume the track's
@@ -36,15 +40,6 @@ TIRE_MIN_SLIDING_VELOCITY = 1e-4
 #: [reading] FrictionModel.tire: decades of pressure below p_m at which μ_k is sampled; below,
 #: the law is continued by TIRE_LOW_PRESSURE_RULE.
 TIRE_PRESSURE_DECADES = 3.0
-
-#: [reading] The static law of the general brush tire (docs/model.md §6; tire/_general.py
-#: static_law): "load_exponent", the paper's μ_st = μ_s (p/p_m)^(−n_s) with n_s the kinetic
-#: law's load exponent (its secant) over the top TIRE_STATIC_FIT_DECADES below p_m, bounded to
-#: [0, TIRE_STATIC_MAX_EXPONENT]; or "scaled", μ_s μ_k(p, v)/μ_k(p_m, v).
-TIRE_STATIC_LAW = "load_exponent"
-TIRE_STATIC_FIT_DECADES = 1.0
-#: n_s below 1 keeps the stick limit's share of the patch edges finite (as BrushTire's n < 1).
-TIRE_STATIC_MAX_EXPONENT = 0.9
 
 #: [reading] FrictionModel.tire, the low-pressure rule (docs/model.md §6): below the lowest
 #: pressure node from which the contact holds up to p_m at a slip's sliding velocity (the chain
@@ -71,9 +66,6 @@ PYTHON_READINGS: dict[str, float | str] = {
     "summit_window_descriptors": SUMMIT_WINDOW_DESCRIPTORS,
     "tire_min_sliding_velocity": TIRE_MIN_SLIDING_VELOCITY,
     "tire_pressure_decades": TIRE_PRESSURE_DECADES,
-    "tire_static_law": TIRE_STATIC_LAW,
-    "tire_static_fit_decades": TIRE_STATIC_FIT_DECADES,
-    "tire_static_max_exponent": TIRE_STATIC_MAX_EXPONENT,
     "tire_low_pressure_rule": TIRE_LOW_PRESSURE_RULE,
     "tire_min_holding_ratio": TIRE_MIN_HOLDING_RATIO,
 }

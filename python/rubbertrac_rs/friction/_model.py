@@ -538,11 +538,12 @@ class FrictionModel:
         and depend on the vehicle speed (the paper's Fig. 2). The law is sampled once per
         call of the tire, vectorised (:class:`GeneralBrushTire`).
 
-        **[readings]** (``rubbertrac_rs/_readings.py``, shown in ``rt.READINGS``):
+        **[readings]** (``rubbertrac_rs/_readings.py`` and the core's ``readings.rs``, shown in
+        ``rt.READINGS``):
 
-        * *static law* (``TIRE_STATIC_LAW``): the stick limit is the paper's
-          μ_s (p/p_m)^(−n_s), n_s ≥ 0 the load exponent of μ_k at the slip's sliding
-          velocity over the top decade of pressure (:func:`~rubbertrac_rs.tire.static_law`):
+        * *static law* (``tire_static_law``, the core's ``StaticLaw``): the stick limit is the
+          paper's μ_s (p/p_m)^(−n_s), n_s ≥ 0 the load exponent of μ_k at the slip's sliding
+          velocity over the top decade of pressure:
           a stick zone starts at the leading edge, so μ(S) starts with the slope C_s/F_z
           (the tread stiffness alone) and moves continuously with S;
         * *low-pressure rule* (``TIRE_LOW_PRESSURE_RULE = "constant"``): near the patch

@@ -10,7 +10,6 @@ n > 0 the patch never slides entirely before the wheel locks (the paper's main r
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -18,9 +17,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
-from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs._validation import as_float_array, real
 
 __all__ = ["BrushCurve", "BrushPeak", "BrushTire"]
 
@@ -187,26 +185,21 @@ class BrushTire(Immutable):
         mu_s: float,
         n: float = 0.0,
     ) -> None:
-        self.load = positive("load", load)
-        self.contact_length = positive("contact_length", contact_length)
-        self.width = positive("width", width)
-        self.kx = positive("kx", kx)
-        self.mu0 = positive("mu0", mu0)
-        self.mu_s = positive("mu_s", mu_s)
-        self.n = finite("n", n)
-        if not 0.0 <= self.n < 1.0:
-            raise InvalidParameterError(f"n must be in [0, 1), got {self.n}")
-        if not math.isfinite(self.mu_s / self.mu0):
-            raise InvalidParameterError(
-                f"mu_s/mu0 = {self.mu_s}/{self.mu0} overflows: gamma must be finite"
+        # the core checks every value (and that p_m, C_s, S*_aC and γ are finite)
+        args = [
+            real(name, v)
+            for name, v in (
+                ("load", load),
+                ("contact_length", contact_length),
+                ("width", width),
+                ("kx", kx),
+                ("mu0", mu0),
+                ("mu_s", mu_s),
+                ("n", n),
             )
-        object.__setattr__(
-            self,
-            "_kernel",
-            _core.BrushTireKernel(
-                self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n
-            ),
-        )
+        ]
+        self._kernel = _core.BrushTireKernel(*args)
+        self.load, self.contact_length, self.width, self.kx, self.mu0, self.mu_s, self.n = args
         self._seal()
 
     def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:

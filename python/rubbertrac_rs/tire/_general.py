@@ -8,7 +8,6 @@ sliding velocity with v_s = S v_x (μ–slip curves that depend on vehicle speed
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from types import SimpleNamespace
 from typing import Any, Literal
@@ -19,12 +18,8 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
-from rubbertrac_rs._readings import (
-    TIRE_STATIC_FIT_DECADES,
-    TIRE_STATIC_LAW,
-    TIRE_STATIC_MAX_EXPONENT,
-)
-from rubbertrac_rs._validation import as_float_array, positive, positive_int
+from rubbertrac_rs._readings import DEFAULT_TIRE_STATIC_LAW, TIRE_STATIC_FIT_DECADES
+from rubbertrac_rs._validation import as_float_array, positive, positive_int, real
 from rubbertrac_rs.tire._brush import BrushCurve, BrushPeak, as_slips, curve_from_arrays
 
 __all__ = ["GeneralBrushTire"]
@@ -40,76 +35,6 @@ PRESSURE_POINTS_PER_DECADE = 40
 
 #: Slips per call of a velocity-dependent callable (its arrays are rows × pressure nodes).
 SLIPS_PER_CALL = 2048
-
-
-def static_law(
-    mu_kinetic: NDArray[np.float64],
-    mu_s: float,
-    ln_p: NDArray[np.float64],
-    rule: str = TIRE_STATIC_LAW,
-) -> NDArray[np.float64]:
-    """**[reading]** The static coefficient μ_st on the pressure nodes from the kinetic one.
-
-    The brush model needs the static limit μ_st(p) p of the stick zone (Eq. 21a) beside the
-    kinetic law. The paper's power-law model has μ_st = μ_s (p/p_m)^(−n), the kinetic law's
-    load exponent with the static coefficient μ_s at p_m (docs/model.md §6, Eq. 28). For a
-    general law ``rule`` says how (one row of ``mu_kinetic`` per slip, its last column at
-    p = p_m):
-
-    * ``"load_exponent"`` (default, ``TIRE_STATIC_LAW``): the paper's form μ_st = μ_s (p/p_m)^(−n_s)
-      with n_s the load exponent of the row — the secant −Δln μ/Δln p between
-      p_m/10^``TIRE_STATIC_FIT_DECADES`` (or a table's lowest node, if higher) and p_m — bounded to
-      [0, ``TIRE_STATIC_MAX_EXPONENT``]. With n_s ≥ 0 the stick limit over the stick stress, 4
-      μ_st(p(x))(1 − x), falls along the patch, so the breakaway point is unique and moves
-      continuously with the slip, and a stick zone starts at the leading edge (initial slope
-      C_s/F_z). A law whose μ rises with pressure (n < 0, common for a friction model at low
-      pressure) would make that ratio vanish at x → 0: the patch would break away at its leading
-      edge at any slip. For a power law μ_0 (p/p_m)^(−n), 0 ≤ n < 1, this is exactly the paper's
-      static law.
-    * ``"scaled"``: μ_st(p, v) = μ_s μ(p, v)/μ(p_m, v), the kinetic law's own shape (the
-      reading before issue 9; fine for smooth laws that fall with pressure).
-
-    This is the one place where that choice is made.
-    """
-    if _static_rule(rule) == "scaled":
-        return mu_s * mu_kinetic / mu_kinetic[..., -1:]
-    x = ln_p - ln_p[-1]
-    # the top decade, or the whole table where its nodes start higher (at least two nodes)
-    x_fit = max(-TIRE_STATIC_FIT_DECADES * math.log(10.0), float(x[0]))
-    ln_mu = np.log(mu_kinetic)
-    # the secant of ln μ over the top decade (the node at p_m/10 is on every grid the tire
-    # builds; a table is interpolated linearly in log–log there)
-    j = int(np.searchsorted(x, x_fit))
-    if abs(x[j] - x_fit) < 1e-9:
-        at_fit = ln_mu[..., j]
-    else:
-        w = (x_fit - x[j - 1]) / (x[j] - x[j - 1])
-        at_fit = (1 - w) * ln_mu[..., j - 1] + w * ln_mu[..., j]
-    slope = (ln_mu[..., -1] - at_fit) / (-x_fit)
-    n = np.clip(-slope, 0.0, TIRE_STATIC_MAX_EXPONENT)
-    law: NDArray[np.float64] = mu_s * np.exp(-n[..., None] * x)
-    return law
-
-
-def _static_rule(rule: Any) -> str:
-    """The name of a static-law reading, or InvalidParameterError naming ``static_law``."""
-    if not (isinstance(rule, str) and rule in ("load_exponent", "scaled")):
-        raise InvalidParameterError(f"static_law must be 'load_exponent' or 'scaled', got {rule!r}")
-    return rule
-
-
-def _check_end_slope(ln_p: NDArray[np.float64], ln_mu: NDArray[np.float64]) -> None:
-    """Refuses a law that falls as p^(−e), e ≥ 1, over its lowest nodes: below them it is
-    continued as that power law, and the sliding stress μ p ∝ p^(1−e) would make the patch
-    edges carry an unbounded share of the force (the power-law path refuses n ≥ 1 alike)."""
-    slope = (ln_mu[..., 1] - ln_mu[..., 0]) / (ln_p[1] - ln_p[0])
-    bad = np.asarray(slope <= -1.0)
-    if bad.any():
-        worst = float(np.min(slope))
-        raise InvalidDataError(
-            f"mu: the law falls as p^({worst:.3g}) at its lowest pressures; its continuation "
-            "below them needs an exponent > −1 (the sliding force would not be finite)"
-        )
 
 
 def _checked_values(name: str, values: Any, shape: tuple[int, ...], where: str) -> NDArray[Any]:
@@ -214,9 +139,9 @@ class GeneralBrushTire(Immutable):
         mu_s: float,
         vehicle_speed: float | None = None,
         pressure_grid: ArrayLike | None = None,
-        static_law: Literal["load_exponent", "scaled"] = TIRE_STATIC_LAW,  # type: ignore[assignment]
+        static_law: Literal["load_exponent", "scaled"] = DEFAULT_TIRE_STATIC_LAW,
     ) -> None:
-        self.static_law = _static_rule(static_law)
+        self.static_law = static_law
         self.load = positive("load", load)
         self.contact_length = positive("contact_length", contact_length)
         self.width = positive("width", width)
@@ -270,7 +195,15 @@ class GeneralBrushTire(Immutable):
             self._p, m_end = self._end_at_p_m(self._p, m)
             self._table = np.ascontiguousarray(m_end)
         self._ln_p = np.log(self._p)
+        # the core checks the static-law name and μ_s now, on a flat law (no slips: no work);
+        # the law itself is checked where it is used, by curve()
+        self._curve_rows(np.zeros(self._p.size), 1, np.empty(0))
         self._seal()
+
+    def _curve_rows(self, ln_mu: NDArray[np.float64], rows: int, s: NDArray[np.float64]) -> Any:
+        return _core.brush_curve_general(
+            self._geometry, self._ln_p, ln_mu, rows, s, self.mu_s, self.static_law
+        )
 
     @property
     def C_s(self) -> float:  # noqa: N802 - the paper's symbol
@@ -327,12 +260,8 @@ class GeneralBrushTire(Immutable):
         return p
 
     def _run(self, flat: NDArray[np.float64]) -> Any:
-        g = self._geometry
         if self._table is not None:
-            lk = np.log(self._table)
-            _check_end_slope(self._ln_p, lk)
-            ls = np.log(static_law(self._table, self.mu_s, self._ln_p, self.static_law))
-            return _core.brush_curve_tabulated(g, self._ln_p, lk, ls, 1, flat)
+            return self._curve_rows(np.log(self._table), 1, flat)
         assert self._func is not None and self.vehicle_speed is not None
         parts: list[_core.CurveResult] = []
         for start in range(0, flat.size, SLIPS_PER_CALL):
@@ -346,11 +275,8 @@ class GeneralBrushTire(Immutable):
             pp = np.ascontiguousarray(np.broadcast_to(self._p, shape))
             vv = np.ascontiguousarray(np.broadcast_to(v[:, None], shape))
             vals = _checked_values("mu", self._func(pp, vv), shape, "(slip, pressure)")
-            _check_end_slope(self._ln_p, np.log(vals))
             lk = np.ascontiguousarray(np.log(vals)).reshape(-1)
-            st = static_law(vals, self.mu_s, self._ln_p, self.static_law)
-            ls = np.ascontiguousarray(np.log(st)).reshape(-1)
-            parts.append(_core.brush_curve_tabulated(g, self._ln_p, lk, ls, s.size, s))
+            parts.append(self._curve_rows(lk, s.size, s))
         if len(parts) == 1:
             return parts[0]
         names = ("mu", "force", "adhesion_ratio", "sliding_ratio", "adhesional_slip")
@@ -394,31 +320,15 @@ class GeneralBrushTire(Immutable):
         InvalidParameterError
             ``points`` < 8 or ``xtol`` not in (0, 0.01].
         """
-        m = positive_int("points", points, minimum=8, maximum=1_000_000)
-        tol = positive("xtol", xtol)
-        if tol > 0.01:
-            raise InvalidParameterError(f"xtol must be in (0, 0.01], got {tol}")
-        grid = np.unique(
-            np.concatenate([np.linspace(0, 1, m // 2), np.geomspace(1e-4, 1, m - m // 2)])
+        p = _core.general_peak(
+            self._run, positive_int("points", points, minimum=0), real("xtol", xtol)
         )
-        c = self.curve(grid)
-        i = int(np.argmax(c.mu))
-        full = np.flatnonzero(c.adhesion_ratio == 0.0)
-        crit = float(grid[full[0]]) if full.size and grid[full[0]] < 1.0 else None
-        lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-        x, neg = _core.minimize_scalar(
-            lambda s: -float(self.curve(np.array([s])).mu[0]), float(lo), float(hi), tol
-        )
-        cands = [(float(c.mu[i]), float(grid[i])), (-neg, x)]
-        best_mu, best_s = max(cands)
-        at = self.curve(np.array([best_s]))
-        interior = best_s < 1.0 and best_mu > float(c.mu[-1])
         return BrushPeak(
-            best_s,
-            best_mu,
-            best_mu * self.load,
-            float(at.adhesion_ratio[0]),
-            float(at.sliding_ratio[0]),
-            bool(interior),
-            crit,
+            p.slip,
+            p.mu,
+            p.mu * self.load,
+            p.adhesion_ratio,
+            p.sliding_ratio,
+            p.interior,
+            p.critical_slip,
         )

@@ -249,6 +249,47 @@ impl HeatArea {
     }
 }
 
+/// The static law μ_st(p) of the general brush tire from its kinetic law (docs/model.md §6)
+/// **\[reading\]**: the stick zone needs the static limit μ_st p (Eq. 21a) beside the kinetic
+/// law; the paper's power-law model has μ_st = μ_s (p/p_m)^(−n), the kinetic law's load
+/// exponent with the static coefficient μ_s at p_m (Eq. 28).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StaticLaw {
+    /// `"load_exponent"` (default): the paper's form μ_st = μ_s (p/p_m)^(−n_s), n_s the load
+    /// exponent of the kinetic law at the slip's sliding velocity — the secant −Δln μ/Δln p
+    /// between p_m/10^[`TIRE_STATIC_FIT_DECADES`] (or a table's lowest node, if higher) and p_m —
+    /// bounded to [0, [`TIRE_STATIC_MAX_EXPONENT`]]. With n_s ≥ 0 the stick limit over the stick
+    /// stress falls along the patch, so the breakaway point is unique and moves continuously
+    /// with the slip, and a stick zone starts at the leading edge; a law whose μ rises with
+    /// pressure would otherwise break away at the leading edge at any slip. For a power law
+    /// μ_0 (p/p_m)^(−n), 0 ≤ n < 1, it is exactly the paper's static law.
+    #[default]
+    LoadExponent,
+    /// `"scaled"`: μ_st(p, v) = μ_s μ(p, v)/μ(p_m, v), the kinetic law's own shape.
+    Scaled,
+}
+
+impl StaticLaw {
+    /// The names accepted by [`StaticLaw::parse`], the default first.
+    pub const NAMES: [&'static str; 2] = ["load_exponent", "scaled"];
+
+    /// The law named `name`.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "load_exponent" => Ok(Self::LoadExponent),
+            "scaled" => Ok(Self::Scaled),
+            _ => Err(Error::parameter("static_law", format!("{name:?}"), "'load_exponent' or 'scaled'")),
+        }
+    }
+}
+
+/// Decades of pressure below p_m over which [`StaticLaw::LoadExponent`] takes its secant.
+pub const TIRE_STATIC_FIT_DECADES: f64 = 1.0;
+
+/// Upper bound of n_s: below 1 the stick limit's share of the patch edges stays finite (as the
+/// power-law tire's n < 1).
+pub const TIRE_STATIC_MAX_EXPONENT: f64 = 0.9;
+
 /// σ_s of Eqs. 13, 15, 17 **\[reading\]**: dimensionless, the summit rms height divided by ξ⊥,
 /// σ_s = s σ/ξ⊥ (`summit_scale` s, rms height σ in metres).
 #[inline]
@@ -271,6 +312,7 @@ pub fn named() -> Vec<(&'static str, &'static str)> {
         ("hysteresis_prefactor", HysteresisPrefactor::DEFAULT.name()),
         ("thermal_contact_length", ContactLength::NAMES[0]),
         ("thermal_heat_area", HeatArea::NAMES[0]),
+        ("tire_static_law", StaticLaw::NAMES[0]),
     ]
 }
 
@@ -285,5 +327,7 @@ pub fn table() -> Vec<(&'static str, f64)> {
         ("contact_area_max", CONTACT_AREA_MAX),
         ("hysteresis_prefactor_pi", HysteresisPrefactor::Pi.value()),
         ("hysteresis_prefactor_printed", HysteresisPrefactor::Printed.value()),
+        ("tire_static_fit_decades", TIRE_STATIC_FIT_DECADES),
+        ("tire_static_max_exponent", TIRE_STATIC_MAX_EXPONENT),
     ]
 }

@@ -6,10 +6,11 @@
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
-use rubbertrac_core::tire::general::{curve_tabulated, Geometry};
-use rubbertrac_core::tire::{kinematics, published, BrushTire, Curve};
+use rubbertrac_core::readings::StaticLaw;
+use rubbertrac_core::tire::general::{curve_general, peak_numerical, CurveParts, Geometry};
+use rubbertrac_core::tire::{kinematics, published, BrushTire, Curve, Peak};
 
-use crate::arrays::slice1;
+use crate::arrays::{choice, slice1};
 use crate::errors::to_py;
 
 type Array<'py, T> = Bound<'py, PyArray1<T>>;
@@ -54,6 +55,19 @@ pub struct PeakResult {
     interior: bool,
     /// The critical slip, where it exists.
     critical_slip: Option<f64>,
+}
+
+impl From<Peak> for PeakResult {
+    fn from(p: Peak) -> Self {
+        PeakResult {
+            slip: p.slip,
+            mu: p.mu,
+            adhesion_ratio: p.adhesion_ratio,
+            sliding_ratio: p.sliding_ratio,
+            interior: p.interior,
+            critical_slip: p.critical_slip,
+        }
+    }
 }
 
 /// The velocities of Eq. 1 at broadcast points.
@@ -127,15 +141,7 @@ impl BrushTireKernel {
 
     /// The maximum of μ(S) (Eqs. 38–40 for n = 0).
     fn peak(&self) -> PeakResult {
-        let p = self.inner.peak();
-        PeakResult {
-            slip: p.slip,
-            mu: p.mu,
-            adhesion_ratio: p.adhesion_ratio,
-            sliding_ratio: p.sliding_ratio,
-            interior: p.interior,
-            critical_slip: p.critical_slip,
-        }
+        self.inner.peak().into()
     }
 }
 
@@ -208,27 +214,58 @@ fn tire_f2_published<'py>(
     Ok(out.into_pyarray(py))
 }
 
-/// The brush curve of a tabulated law on `geometry`: ln p nodes, ln μ_k and ln μ_st as `rows`
-/// rows.
+/// The brush curve of a general law on `geometry`: ln p nodes and ln μ_k as `rows` rows (1, or
+/// one per slip), the static law derived by the reading `static_law` with μ_s at p_m.
 #[pyfunction]
-fn brush_curve_tabulated<'py>(
+#[allow(clippy::too_many_arguments)]
+fn brush_curve_general<'py>(
     py: Python<'py>,
     geometry: &TireGeometry,
     ln_pressure: PyReadonlyArray1<'py, f64>,
     ln_mu_kinetic: PyReadonlyArray1<'py, f64>,
-    ln_mu_static: PyReadonlyArray1<'py, f64>,
     rows: usize,
     slip: PyReadonlyArray1<'py, f64>,
+    mu_s: f64,
+    static_law: &Bound<'py, PyAny>,
 ) -> PyResult<CurveResult> {
+    let rule = choice("static_law", static_law, &STATIC_LAWS)?;
     let g = geometry.inner;
-    let (lp, lk, ls) = (
-        slice1("pressure", &ln_pressure)?,
-        slice1("mu", &ln_mu_kinetic)?,
-        slice1("mu_static", &ln_mu_static)?,
-    );
-    let s = slice1("slip", &slip)?;
-    let c = py.detach(|| curve_tabulated(&g, lp, lk, ls, rows, s)).map_err(to_py)?;
+    let (lp, lk, s) =
+        (slice1("pressure", &ln_pressure)?, slice1("mu", &ln_mu_kinetic)?, slice1("slip", &slip)?);
+    let c = py.detach(|| curve_general(&g, lp, lk, rows, mu_s, rule, s)).map_err(to_py)?;
     Ok(curve_result(py, c))
+}
+
+const STATIC_LAWS: [(&str, StaticLaw); 2] =
+    [("load_exponent", StaticLaw::LoadExponent), ("scaled", StaticLaw::Scaled)];
+
+/// The maximum of μ(S) of the curve `f` (a callable taking an array of slips and returning an
+/// object with `mu`, `adhesion_ratio` and `sliding_ratio` arrays), found numerically by the
+/// core (grid of `points` slips, Brent refinement to `xtol`). An exception raised by `f` is
+/// re-raised.
+#[pyfunction]
+fn general_peak(py: Python<'_>, f: &Bound<'_, PyAny>, points: usize, xtol: f64) -> PyResult<PeakResult> {
+    let mut failure: Option<PyErr> = None;
+    let mut call = |s: &[f64]| -> rubbertrac_core::Result<CurveParts> {
+        let parts = (|| -> PyResult<CurveParts> {
+            let out = f.call1((s.to_vec().into_pyarray(py),))?;
+            let get = |name: &str| -> PyResult<Vec<f64>> { out.getattr(name)?.extract::<Vec<f64>>() };
+            Ok((get("mu")?, get("adhesion_ratio")?, get("sliding_ratio")?))
+        })();
+        match parts {
+            Ok(p) if p.0.len() == s.len() && p.1.len() == s.len() && p.2.len() == s.len() => Ok(p),
+            Ok(_) => Err(rubbertrac_core::Error::data("f", "the curve returned arrays of another length")),
+            Err(e) => {
+                failure.get_or_insert(e);
+                Err(rubbertrac_core::Error::data("f", "the curve raised an exception"))
+            }
+        }
+    };
+    let r = peak_numerical(&mut call, points, xtol);
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    Ok(r.map_err(to_py)?.into())
 }
 
 /// S = (v_x − v_c)/v_x at broadcast points (each array of the common length or 1).
@@ -273,7 +310,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SlipSharesResult>()?;
     m.add_function(wrap_pyfunction!(tire_f1, m)?)?;
     m.add_function(wrap_pyfunction!(tire_f2_published, m)?)?;
-    m.add_function(wrap_pyfunction!(brush_curve_tabulated, m)?)?;
+    m.add_function(wrap_pyfunction!(brush_curve_general, m)?)?;
+    m.add_function(wrap_pyfunction!(general_peak, m)?)?;
     m.add_function(wrap_pyfunction!(slip_from_speeds, m)?)?;
     m.add_function(wrap_pyfunction!(slip_shares, m)?)?;
     Ok(())

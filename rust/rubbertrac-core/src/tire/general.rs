@@ -29,11 +29,13 @@
 
 use rayon::prelude::*;
 
-use crate::error::{Error, Result};
+use crate::error::{check_positive, Error, Result};
 use crate::material::Pchip;
+use crate::numerics::brent_minimize;
 use crate::parallel;
+use crate::readings::{StaticLaw, TIRE_STATIC_FIT_DECADES, TIRE_STATIC_MAX_EXPONENT};
 pub use crate::tire::Geometry;
-use crate::tire::{adhesional_slip, check_slips, Curve};
+use crate::tire::{adhesional_slip, check_slips, Curve, Peak};
 use crate::tolerances::{
     GENERAL_DE_STEP, GENERAL_DE_TMAX, GENERAL_MIN_LN_X, GENERAL_PM_COVER_RTOL, GENERAL_ROOT_MAX_ITER,
     GENERAL_ROOT_TTOL, GENERAL_SCAN_LOGIT, GENERAL_SCAN_POINTS,
@@ -213,6 +215,159 @@ impl Solver<'_> {
             if slip >= 1.0 { (0.0, 1.0, 0.0) } else { self.breakaway(law, adhesional_slip(slip))? };
         Ok((stick + self.sliding(law, adhesion, sliding), adhesion, sliding))
     }
+}
+
+/// ln μ_st on the pressure nodes from ln μ_k by the static-law reading ([`StaticLaw`]):
+/// `ln_mu_kinetic` is rows × `ln_p.len()` row-major, each row's last column at p = p_m; the
+/// result has the same layout. The one place where that choice is applied.
+///
+/// # Errors
+/// [`Error::InvalidData`] for fewer than 2 nodes, or values that do not fill whole rows.
+pub fn static_law(ln_p: &[f64], ln_mu_kinetic: &[f64], mu_s: f64, rule: StaticLaw) -> Result<Vec<f64>> {
+    let np = ln_p.len();
+    if np < 2 || ln_mu_kinetic.len() % np != 0 {
+        return Err(Error::data(
+            "mu",
+            format!("{} values on {np} pressure nodes (at least 2 nodes, whole rows)", ln_mu_kinetic.len()),
+        ));
+    }
+    let ln_mu_s = mu_s.ln();
+    let top = ln_p[np - 1];
+    let x: Vec<f64> = ln_p.iter().map(|l| l - top).collect();
+    // the top decade, or the whole table where its nodes start higher
+    let x_fit = (-TIRE_STATIC_FIT_DECADES * std::f64::consts::LN_10).max(x[0]);
+    let j = x.partition_point(|&v| v < x_fit).min(np - 1);
+    let mut out = Vec::with_capacity(ln_mu_kinetic.len());
+    for row in ln_mu_kinetic.chunks_exact(np) {
+        let end = row[np - 1];
+        match rule {
+            StaticLaw::Scaled => out.extend(row.iter().map(|l| ln_mu_s + l - end)),
+            StaticLaw::LoadExponent => {
+                // the secant of ln μ over the top decade (linear in log–log between nodes)
+                let at_fit = if (x[j] - x_fit).abs() < 1e-9 || j == 0 {
+                    row[j]
+                } else {
+                    let w = (x_fit - x[j - 1]) / (x[j] - x[j - 1]);
+                    (1.0 - w) * row[j - 1] + w * row[j]
+                };
+                let n = ((end - at_fit) / x_fit).clamp(0.0, TIRE_STATIC_MAX_EXPONENT);
+                out.extend(x.iter().map(|xi| ln_mu_s - n * xi));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Refuses a law that falls as p^(−e), e ≥ 1, over its lowest two nodes: below them it is
+/// continued as that power law, and the sliding stress μ p ∝ p^(1−e) would give the patch edges
+/// an unbounded share of the force (the power-law tire refuses n ≥ 1 alike).
+///
+/// # Errors
+/// [`Error::InvalidData`] naming the steepest such slope.
+pub fn check_end_slope(ln_p: &[f64], ln_mu_kinetic: &[f64]) -> Result<()> {
+    let np = ln_p.len();
+    if np < 2 {
+        return Ok(());
+    }
+    let worst = ln_mu_kinetic
+        .chunks_exact(np)
+        .map(|r| (r[1] - r[0]) / (ln_p[1] - ln_p[0]))
+        .fold(f64::INFINITY, f64::min);
+    if worst <= -1.0 {
+        return Err(Error::data(
+            "mu",
+            format!(
+                "the law falls as p^({worst:.3}) at its lowest pressures; its continuation below them \
+                 needs an exponent > −1 (the sliding force would not be finite)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// μ(S) of a general law given by its kinetic coefficient alone: the end slope checked
+/// ([`check_end_slope`]), the static law derived by `rule` ([`static_law`]), then
+/// [`curve_tabulated`].
+///
+/// # Errors
+/// Those of the three.
+pub fn curve_general(
+    geometry: &Geometry,
+    ln_p: &[f64],
+    ln_mu_kinetic: &[f64],
+    rows: usize,
+    mu_s: f64,
+    rule: StaticLaw,
+    slip: &[f64],
+) -> Result<Curve> {
+    check_positive("mu_s", mu_s)?;
+    check_end_slope(ln_p, ln_mu_kinetic)?;
+    let ln_mu_static = static_law(ln_p, ln_mu_kinetic, mu_s, rule)?;
+    curve_tabulated(geometry, ln_p, ln_mu_kinetic, &ln_mu_static, rows, slip)
+}
+
+/// μ, α_a and α_s at some slips: what [`peak_numerical`] needs of a curve.
+pub type CurveParts = (Vec<f64>, Vec<f64>, Vec<f64>);
+
+/// The maximum of μ(S) of any curve, found numerically: μ on `points` slips (half uniform on
+/// [0, 1], half log-spaced from 1e-4, merged), the best refined by Brent's method on its
+/// neighbours to `xtol` in S. `interior` is false when the maximum is at S = 1; the critical slip
+/// is the first grid slip below 1 with α_a = 0, if any.
+///
+/// # Errors
+/// `points` outside [8, 10⁶] or `xtol` outside (0, 0.01]; the curve's own errors.
+pub fn peak_numerical(
+    mut curve: impl FnMut(&[f64]) -> Result<CurveParts>,
+    points: usize,
+    xtol: f64,
+) -> Result<Peak> {
+    if !(8..=1_000_000).contains(&points) {
+        return Err(Error::parameter("points", points, "an integer in [8, 1000000]"));
+    }
+    if !(xtol > 0.0 && xtol <= 0.01) {
+        return Err(Error::parameter("xtol", xtol, "in (0, 0.01]"));
+    }
+    let (nu, ng) = (points / 2, points - points / 2);
+    let mut grid: Vec<f64> = (0..nu).map(|i| i as f64 / (nu - 1) as f64).collect();
+    grid.extend((0..ng).map(|i| 10f64.powf(-4.0 + 4.0 * i as f64 / (ng - 1) as f64)));
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    let (mu, adhesion, _) = curve(&grid)?;
+    let (mut i, mut best) = (0, f64::NEG_INFINITY);
+    for (k, &m) in mu.iter().enumerate() {
+        if m > best {
+            (i, best) = (k, m);
+        }
+    }
+    let critical_slip = adhesion.iter().position(|&a| a == 0.0).map(|k| grid[k]).filter(|&s| s < 1.0);
+    let (lo, hi) = (grid[i.saturating_sub(1)], grid[(i + 1).min(grid.len() - 1)]);
+    let mut failure = None;
+    let (x, neg) = brent_minimize(
+        |s| match curve(&[s]) {
+            Ok((m, _, _)) => -m[0],
+            Err(e) => {
+                failure.get_or_insert(e);
+                f64::NAN
+            }
+        },
+        lo,
+        hi,
+        xtol,
+    )?;
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let (best_mu, best_s) = if (-neg, x) > (best, grid[i]) { (-neg, x) } else { (best, grid[i]) };
+    let (_, aa, as_) = curve(&[best_s])?;
+    let last = mu.last().copied().unwrap_or(f64::NAN);
+    Ok(Peak {
+        slip: best_s,
+        mu: best_mu,
+        adhesion_ratio: aa[0],
+        sliding_ratio: as_[0],
+        interior: best_s < 1.0 && best_mu > last,
+        critical_slip,
+    })
 }
 
 /// μ(S) and its parts for a tabulated local law, in parallel over slips.

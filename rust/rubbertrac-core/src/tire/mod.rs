@@ -237,6 +237,13 @@ impl BrushTire {
         check_positive("mu0", mu0)?;
         check_positive("mu_s", mu_s)?;
         check_exponent("n", n)?;
+        if !(mu_s / mu0).is_finite() {
+            return Err(Error::parameter(
+                "gamma = mu_s/mu0",
+                format!("{mu_s}/{mu0}"),
+                "finite (it overflows)",
+            ));
+        }
         let tire = BrushTire {
             geometry,
             mu0,
