@@ -98,6 +98,13 @@ def curve_from_arrays(flat: NDArray[np.float64], shape: tuple[int, ...], out: An
     return BrushCurve(flat.reshape(shape), mu, force, aa, as_, sa)
 
 
+def peak_from_result(p: _core.PeakResult, load: float) -> BrushPeak:
+    """A BrushPeak from the core's peak of a tire of load F_z (N)."""
+    return BrushPeak(
+        p.slip, p.mu, p.mu * load, p.adhesion_ratio, p.sliding_ratio, p.interior, p.critical_slip
+    )
+
+
 class BrushTire(Immutable):
     """A tire in the non-Amontons brush model with μ_k = μ_0 (p/p_m)^(−n) (Sect. 4).
 
@@ -281,12 +288,4 @@ class BrushTire(Immutable):
         BrushPeak
         """
         p = self._kernel.peak()
-        return BrushPeak(
-            p.slip,
-            p.mu,
-            p.mu * self.load,
-            p.adhesion_ratio,
-            p.sliding_ratio,
-            p.interior,
-            p.critical_slip,
-        )
+        return peak_from_result(p, self.load)

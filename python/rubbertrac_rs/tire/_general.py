@@ -20,7 +20,13 @@ from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import DEFAULT_TIRE_STATIC_LAW, TIRE_STATIC_FIT_DECADES
 from rubbertrac_rs._validation import as_float_array, positive, positive_int, real
-from rubbertrac_rs.tire._brush import BrushCurve, BrushPeak, as_slips, curve_from_arrays
+from rubbertrac_rs.tire._brush import (
+    BrushCurve,
+    BrushPeak,
+    as_slips,
+    curve_from_arrays,
+    peak_from_result,
+)
 
 __all__ = ["GeneralBrushTire"]
 
@@ -323,12 +329,4 @@ class GeneralBrushTire(Immutable):
         p = _core.general_peak(
             self._run, positive_int("points", points, minimum=0), real("xtol", xtol)
         )
-        return BrushPeak(
-            p.slip,
-            p.mu,
-            p.mu * self.load,
-            p.adhesion_ratio,
-            p.sliding_ratio,
-            p.interior,
-            p.critical_slip,
-        )
+        return peak_from_result(p, self.load)
