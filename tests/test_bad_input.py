@@ -2022,7 +2022,7 @@ Z2 = np.ascontiguousarray(_RNG.normal(size=(4, 64)) * 1e-3)  # distinct rows: or
 _LAGS = np.array([1, 2, 5], np.int64)
 _CZ_LAG = np.arange(1.0, 200.0) * 1e-4  # a noise-free broken line, fitted over _CZ_RANGE
 _CZ = np.minimum(np.arange(1.0, 200.0), 50.0) ** 0.8 * 1e-8
-_CZ_COUNT = np.arange(200, 1, -1).astype(np.uint64)
+_CZ_COUNT = np.arange(200, 1, -1).astype(np.int64)
 _CZ_RANGE = (1e-4, 0.1)
 _F = np.arange(1.0, 2001.0) * 2.0
 _S = np.maximum(np.arange(1.0, 2001.0), 50.0) ** -2.0

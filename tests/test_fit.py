@@ -413,7 +413,7 @@ def test_unknown_model_raises_invalid_parameter_naming_model(bad):
     with pytest.raises(InvalidParameterError, match="model"):
         rt.SelfAffine.from_descriptors(*BLUNT, model=bad)
     with pytest.raises(InvalidParameterError, match="model"):
-        _core.fit_hdc(h.lag, h.cz, np.ascontiguousarray(h.count, np.uint64), h.dx, None, "eq10")
+        _core.fit_hdc(h.lag, h.cz, h.count, h.dx, None, "eq10")
 
 
 # --- default lag range ---------------------------------------------------------------------

@@ -93,7 +93,7 @@ class SelfAffineFitResult:
 def fit_hdc(
     lag: NDArray[np.float64],
     cz: NDArray[np.float64],
-    count: NDArray[np.uint64],
+    count: NDArray[np.int64],
     dx: float,
     lag_range: tuple[float, float] | None = None,
     model: Literal["eq8", "eq9"] = "eq8",

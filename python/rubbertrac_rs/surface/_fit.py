@@ -390,9 +390,7 @@ def fit_self_affine(
             f"hdc.count: expected integers of shape {lag.shape}, "
             f"got {count_a.dtype} {count_a.shape}"
         )
-    if count_a.dtype.kind == "i" and (count_a < 0).any():
-        raise InvalidDataError(f"hdc.count: pair counts must be >= 0, got {count_a.min()}")
-    count = np.ascontiguousarray(count_a, dtype=np.uint64)
+    count = np.ascontiguousarray(count_a, dtype=np.int64)  # the core checks the counts
     dx = positive("hdc.dx", dx_v)
     rng = _range("lag_range", lag_range)
     return _result(_core.fit_hdc(lag, cz, count, dx, rng, shape), "hdc", shape)

@@ -58,7 +58,7 @@ fn fit_hdc<'py>(
     py: Python<'py>,
     lag: PyReadonlyArray1<'py, f64>,
     cz: PyReadonlyArray1<'py, f64>,
-    count: PyReadonlyArray1<'py, u64>,
+    count: PyReadonlyArray1<'py, i64>,
     dx: f64,
     lag_range: Option<(f64, f64)>,
     model: &str,
@@ -73,9 +73,8 @@ fn fit_hdc<'py>(
         }
     };
     let (lag, cz) = (slice1("lag", &lag)?, slice1("cz", &cz)?);
-    let count = count
-        .as_slice()
-        .map_err(|_| InvalidDataError::new_err("count: array must be C-contiguous uint64"))?;
+    let count =
+        count.as_slice().map_err(|_| InvalidDataError::new_err("count: array must be C-contiguous int64"))?;
     let fit = py.detach(|| fit::fit_hdc_model(lag, cz, count, dx, lag_range, model)).map_err(to_py)?;
     Ok(fit.into())
 }

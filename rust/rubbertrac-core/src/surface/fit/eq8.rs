@@ -11,6 +11,16 @@ use crate::tolerances::{
     FIT_HDC_FIRST_LAG_SAMPLES, FIT_HDC_MAX_LAG_FRACTION, FIT_HDC_MIN_CZ, FIT_MIN_SEGMENT_POINTS,
 };
 
+/// Pair counts (the `count` of a [`crate::surface::hdc::Hdc`], i64 as there) must be ≥ 0.
+fn check_counts(count: &[i64]) -> Result<()> {
+    match count.iter().position(|&c| c < 0) {
+        Some(i) => {
+            Err(Error::data("count", format!("pair counts must be >= 0, got {} at index {i}", count[i])))
+        }
+        None => Ok(()),
+    }
+}
+
 /// The default lag range of [`fit_hdc`]: λ from [`FIT_HDC_FIRST_LAG_SAMPLES`]·dx (the first
 /// lags are dominated by sensor noise and by the low-pass filtering of scanners) to
 /// [`FIT_HDC_MAX_LAG_FRACTION`]·L (C_z at larger lags rests on few independent pairs, docs/model.md).
@@ -23,11 +33,12 @@ use crate::tolerances::{
 /// # Errors
 /// Mismatched or empty inputs; no lag with pairs; a range that is empty (profile shorter than
 /// 10 × 3 samples).
-pub fn default_lag_range(lag: &[f64], count: &[u64], dx: f64) -> Result<(f64, f64)> {
+pub fn default_lag_range(lag: &[f64], count: &[i64], dx: f64) -> Result<(f64, f64)> {
     check_positive("dx", dx)?;
     if lag.len() != count.len() || lag.is_empty() {
         return Err(Error::data("lag, count", format!("lengths {} and {}", lag.len(), count.len())));
     }
+    check_counts(count)?;
     let valid: Vec<usize> = (0..lag.len()).filter(|&i| count[i] > 0 && lag[i].is_finite()).collect();
     let (Some(&i1), Some(&i2)) = (valid.first(), valid.last()) else {
         return Err(Error::insufficient("count", "no lag has a pair of finite heights"));
@@ -72,7 +83,7 @@ pub fn default_lag_range(lag: &[f64], count: &[u64], dx: f64) -> Result<(f64, f6
 pub fn fit_hdc(
     lag: &[f64],
     cz: &[f64],
-    count: &[u64],
+    count: &[i64],
     dx: f64,
     lag_range: Option<(f64, f64)>,
 ) -> Result<SelfAffineFit> {
@@ -93,7 +104,7 @@ pub(super) struct HdcPoints {
 pub(super) fn hdc_points(
     lag: &[f64],
     cz: &[f64],
-    count: &[u64],
+    count: &[i64],
     dx: f64,
     lag_range: Option<(f64, f64)>,
 ) -> Result<HdcPoints> {
@@ -109,6 +120,7 @@ pub(super) fn hdc_points(
     }
     check_abscissa("lag", lag, false)?;
     check_ordinate("cz", cz)?;
+    check_counts(count)?;
     let range = match lag_range {
         Some(r) => check_range("lag_range", r)?,
         None => default_lag_range(lag, count, dx)?,
@@ -216,7 +228,7 @@ pub enum HdcModel {
 pub fn fit_hdc_model(
     lag: &[f64],
     cz: &[f64],
-    count: &[u64],
+    count: &[i64],
     dx: f64,
     lag_range: Option<(f64, f64)>,
     model: HdcModel,

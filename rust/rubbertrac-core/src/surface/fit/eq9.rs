@@ -48,7 +48,7 @@ use crate::tolerances::{
 pub fn fit_hdc_eq9(
     lag: &[f64],
     cz: &[f64],
-    count: &[u64],
+    count: &[i64],
     dx: f64,
     lag_range: Option<(f64, f64)>,
 ) -> Result<SelfAffineFit> {

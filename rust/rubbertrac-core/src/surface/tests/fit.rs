@@ -109,7 +109,7 @@ fn fit_hdc_recovers_exact_eq8() {
     let lag: Vec<f64> = (1..n / 5).map(|k| k as f64 * dx).collect();
     let cz: Vec<f64> =
         lag.iter().map(|&l| if l < xl { xp * xp * (l / xl).powf(6.0 - 2.0 * d) } else { xp * xp }).collect();
-    let count: Vec<u64> = (1..n / 5).map(|k| (n - k) as u64).collect();
+    let count: Vec<i64> = (1..n / 5).map(|k| (n - k) as i64).collect();
     let (lo, hi) = default_lag_range(&lag, &count, dx).unwrap();
     assert!((lo - 3.0 * dx).abs() < 1e-15 && (hi - 0.1 * (n - 1) as f64 * dx).abs() < 1e-12, "{lo} {hi}");
     let fit = fit_hdc(&lag, &cz, &count, dx, None).unwrap();
@@ -128,7 +128,7 @@ fn fit_hdc_eq9_recovers_the_exact_eq9_implied_cz() {
         let spec = SelfAffineSpectrum::new(d, xp, xl, SpectrumModel::Eq9).unwrap();
         let lag: Vec<f64> = (1..n / 5).map(|k| k as f64 * dx).collect();
         let cz: Vec<f64> = lag.iter().map(|&l| spec.hdc(l)).collect();
-        let count: Vec<u64> = (1..n / 5).map(|k| (n - k) as u64).collect();
+        let count: Vec<i64> = (1..n / 5).map(|k| (n - k) as i64).collect();
         let fit = fit_hdc_model(&lag, &cz, &count, dx, None, HdcModel::Eq9).unwrap();
         assert!((fit.d - d).abs() < 1e-8, "{fit:?}");
         assert!((fit.xi_perp / xp - 1.0).abs() < 1e-8 && (fit.xi_par / xl - 1.0).abs() < 1e-8, "{fit:?}");
@@ -142,7 +142,7 @@ fn fit_hdc_eq9_recovers_the_exact_eq9_implied_cz() {
 #[test]
 fn fit_hdc_eq9_of_a_pure_power_law_has_no_plateau() {
     let lag: Vec<f64> = (1..500).map(|k| k as f64 * 1e-4).collect();
-    let count: Vec<u64> = (1..500).map(|k| 1000 - k as u64).collect();
+    let count: Vec<i64> = (1..500).map(|k| 1000 - k as i64).collect();
     let power: Vec<f64> = lag.iter().map(|l| l.powf(1.3)).collect();
     let e = fit_hdc_eq9(&lag, &power, &count, 1e-4, None).unwrap_err();
     assert!(e.to_string().contains("no plateau"), "{e}");
@@ -165,7 +165,7 @@ fn fit_psd_recovers_exact_eq9() {
 #[test]
 fn constant_and_featureless_hdc_are_insufficient() {
     let lag: Vec<f64> = (1..500).map(|k| k as f64 * 1e-4).collect();
-    let count: Vec<u64> = (1..500).map(|k| 1000 - k as u64).collect();
+    let count: Vec<i64> = (1..500).map(|k| 1000 - k as i64).collect();
     let zero = vec![1e-40; lag.len()];
     let e = fit_hdc(&lag, &zero, &count, 1e-4, None).unwrap_err();
     assert!(matches!(e, Error::InsufficientData { .. }), "{e}");
