@@ -62,3 +62,68 @@ def test_model_objects_pickle_to_an_equal_working_object(obj: Any) -> None:
             obj.xi_par,
             obj.sigma,
         )
+
+
+class _Legacy:
+    """Writes a pickle as an earlier version did: a given reduce tuple."""
+
+    def __init__(self, *reduce: Any) -> None:
+        self.reduce = reduce
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return self.reduce
+
+
+def test_pickles_of_the_earlier_schemes_still_load() -> None:
+    import copyreg
+
+    from rubbertrac_rs.friction import _thermal
+    from rubbertrac_rs.material import _master, _shift
+    from rubbertrac_rs.tire import _brush
+
+    sbr = rt.representative_compound()
+    legacy = {
+        "WLF": (_shift._restore_law, (rt.WLF, (8.86, 101.6, 20.0), None)),
+        "FlashTemperature": (_thermal._rebuild, (rt.FlashTemperature()._arguments(),)),
+        "BrushTire": (_brush._brush_tire, (4000.0, 0.15, 0.2, 3e7, 1.0, 1.2, 0.2)),
+        "MasterCurve": (
+            _master._rebuild,
+            (sbr._recipe, sbr.t_ref, sbr.shift, sbr.kind, sbr.extrapolate, {"payne": None}),
+        ),
+        # attribute pickles (no kernel in the state): the kernel is rebuilt
+        "Kraus": (
+            copyreg._reconstructor,
+            (rt.Kraus, object, None),
+            {
+                "gamma_c": 0.03,
+                "storage_ratio": 0.4,
+                "loss_peak_ratio": 1.8,
+                "m": 0.5,
+                "reference_amplitude": 0.001,
+            },
+        ),
+    }
+    for name, reduce in legacy.items():
+        obj = pickle.loads(pickle.dumps(_Legacy(*reduce)))
+        assert type(obj).__name__ == name
+        with pytest.raises(AttributeError, match="immutable"):
+            obj.anything = 1.0
+    k = pickle.loads(pickle.dumps(_Legacy(*legacy["Kraus"])))
+    ref = rt.Kraus(0.03, storage_ratio=0.4, loss_peak_ratio=1.8, reference_amplitude=0.001)
+    assert k.storage_factor(0.1) == ref.storage_factor(0.1)
+
+
+def test_assignment_raises_frozen_instance_error_like_the_dataclasses() -> None:
+    from dataclasses import FrozenInstanceError
+
+    for obj in _objects():
+        with pytest.raises(FrozenInstanceError):
+            obj.anything = 1.0
+
+
+def test_general_tire_pickles_with_every_protocol() -> None:
+    t = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(P, (P / PM) ** -0.2), mu_s=1.2)
+    s = np.linspace(0.05, 1.0, 5)
+    for protocol in range(pickle.HIGHEST_PROTOCOL + 1):
+        back = pickle.loads(pickle.dumps(t, protocol=protocol))
+        np.testing.assert_array_equal(back.curve(s).mu, t.curve(s).mu)

@@ -480,3 +480,15 @@ def test_a_table_law_that_starts_above_p_m_over_10_takes_its_exponent_over_its_o
     t = rt.BrushTire(*GEOM, mu0=0.9, mu_s=1.1, n=0.2)
     s = np.linspace(0.0, 0.99, 23)
     np.testing.assert_allclose(g.curve(s).mu, t.curve(s).mu, rtol=1e-9, atol=1e-15)
+
+
+def test_general_peak_accepts_any_tolerance_of_its_domain() -> None:
+    pm = 1.5 * 4000.0 / (0.2 * 0.15)
+    p = pm * np.geomspace(1e-3, 1.0, 50)
+    g = rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(p, (p / pm) ** -0.2), mu_s=1.2)
+    ref = g.peak()
+    tight = g.peak(xtol=1e-300)  # below what a double resolves: taken as 4 ε
+    assert tight.mu == pytest.approx(ref.mu, rel=1e-12)
+    for bad in (-1, 7, 10**7, 10**20):
+        with pytest.raises(rt.InvalidParameterError, match="points"):
+            g.peak(points=bad)

@@ -16,6 +16,7 @@ kernel computing the old object. So every such class derives from :class:`Immuta
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import FrozenInstanceError
 from typing import Any
 
 __all__ = ["Immutable"]
@@ -39,13 +40,24 @@ class Immutable:
 
     def __setattr__(self, name: str, value: Any) -> None:
         if getattr(self, _SEALED, False):
-            raise AttributeError(
+            # FrozenInstanceError (an AttributeError), as the frozen dataclasses raise
+            raise FrozenInstanceError(
                 f"{type(self).__name__} is immutable: cannot set {name!r} (build a new one instead)"
             )
         object.__setattr__(self, name, value)
 
     def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
+        raise FrozenInstanceError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """Unpickling by attributes (pickles of earlier versions, which held no kernel or
+        held it under another scheme): the attributes are restored, the kernel rebuilt."""
+        self._set(**{k: v for k, v in state.items() if k != "_frozen"})
+        self._restore_kernel()
+        self._seal()
+
+    def _restore_kernel(self) -> None:
+        """Rebuilds what an attribute pickle of an earlier version lacks (default: nothing)."""
 
     def _reconstruct(
         self,

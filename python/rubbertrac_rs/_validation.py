@@ -104,6 +104,17 @@ def real(name: str, value: Any) -> float:
     return float(value)
 
 
+def integer(name: str, value: Any) -> int:
+    """``value`` as an int that crosses the binding (|v| ≤ 2⁶²): a type conversion only, for
+    arguments whose domain the core checks."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise InvalidParameterError(f"{name} must be an integer, got {value!r}")
+    v = int(value)
+    if abs(v) > 2**62:
+        raise InvalidParameterError(f"{name} must be an integer of magnitude <= 2**62, got {v}")
+    return v
+
+
 def finite(name: str, value: Any) -> float:
     """``value`` as a finite float."""
     v = real(name, value)

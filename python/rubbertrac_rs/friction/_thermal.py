@@ -320,3 +320,8 @@ class FlashTemperature(Immutable):
             [("velocity", velocity), ("contact_length", contact_length)]
         )
         return self._kernel.rubber_share(v, ell).reshape(shape)[()]
+
+
+def _rebuild(arguments: dict[str, Any]) -> FlashTemperature:
+    """A FlashTemperature from a pickle written before the one scheme of ``_immutable``."""
+    return FlashTemperature(**arguments)

@@ -745,11 +745,15 @@ def _rebuild(
     shift: Shift | None,
     kind: str,
     ext: bool,
+    public: dict[str, Any] | None = None,
 ) -> MasterCurve:
-    """A curve from its recipe (the constructor's arguments and the later steps): unpickling."""
+    """A curve from its recipe (the constructor's arguments and the later steps): unpickling.
+    ``public`` is the state of pickles written before the one scheme of ``_immutable``."""
     (base, args), *steps = recipe
     make: Any = _core.MasterCurveKernel.table if base == "table" else _core.MasterCurveKernel.prony
     kernel = make(*args, None if shift is None else shift._kernel)
     for step, a in steps:
         kernel = getattr(kernel, f"with_{step}")(*a)
-    return MasterCurve._new(kernel, t_ref, shift, kind, ext, recipe)
+    curve = MasterCurve._new(kernel, t_ref, shift, kind, ext, recipe)
+    curve._set(**(public or {}))
+    return curve

@@ -108,6 +108,11 @@ class Kraus(Immutable):
         }
         return (Kraus, (self.gamma_c,), kwargs, {})
 
+    def _restore_kernel(self) -> None:
+        self._kernel = _core.KrausKernel(
+            self.gamma_c, self.storage_ratio, self.loss_peak_ratio, self.m, self.reference_amplitude
+        )
+
     def _map(self, method: Any, amplitude: ArrayLike) -> Any:
         a = as_float_array("amplitude", amplitude)
         return self._kernel.evaluate(method, a.reshape(-1)).reshape(np.shape(amplitude))[()]

@@ -381,6 +381,13 @@ class ShiftTable(_ShiftBase):
 Shift = WLF | Arrhenius | ShiftTable
 
 
+def _restore_law(cls: type, args: tuple[Any, ...], fitted: Any) -> Any:
+    """A WLF or Arrhenius law from a pickle written before the one scheme of ``_immutable``."""
+    law = cls(*args)
+    object.__setattr__(law, "fitted", fitted)
+    return law
+
+
 def as_shift(shift: Any) -> Shift | None:
     """``shift=`` as a shift function: None, a WLF, Arrhenius or ShiftTable, or a table given
     as a pair ``(T, log10_aT)`` of arrays or an array of shape (n, 2)."""

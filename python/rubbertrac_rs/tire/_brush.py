@@ -289,3 +289,10 @@ class BrushTire(Immutable):
         """
         p = self._kernel.peak()
         return peak_from_result(p, self.load)
+
+
+def _brush_tire(
+    load: float, contact_length: float, width: float, kx: float, mu0: float, mu_s: float, n: float
+) -> BrushTire:
+    """A BrushTire from a pickle written before the one scheme of ``_immutable``."""
+    return BrushTire(load, contact_length, width, kx, mu0=mu0, mu_s=mu_s, n=n)

@@ -19,7 +19,7 @@ from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import DEFAULT_TIRE_STATIC_LAW, TIRE_STATIC_FIT_DECADES
-from rubbertrac_rs._validation import as_float_array, positive, positive_int, real
+from rubbertrac_rs._validation import as_float_array, integer, positive, real
 from rubbertrac_rs.tire._brush import (
     BrushCurve,
     BrushPeak,
@@ -148,11 +148,17 @@ class GeneralBrushTire(Immutable):
         static_law: Literal["load_exponent", "scaled"] = DEFAULT_TIRE_STATIC_LAW,
     ) -> None:
         self.static_law = static_law
-        self.load = positive("load", load)
-        self.contact_length = positive("contact_length", contact_length)
-        self.width = positive("width", width)
-        self.kx = positive("kx", kx)
-        self.mu_s = positive("mu_s", mu_s)
+        # the core checks the geometry (TireGeometry) and μ_s (brush_curve_general below)
+        self.load, self.contact_length, self.width, self.kx, self.mu_s = (
+            real(n, v)
+            for n, v in (
+                ("load", load),
+                ("contact_length", contact_length),
+                ("width", width),
+                ("kx", kx),
+                ("mu_s", mu_s),
+            )
+        )
         self.vehicle_speed = (
             None if vehicle_speed is None else positive("vehicle_speed", vehicle_speed)
         )
@@ -205,6 +211,10 @@ class GeneralBrushTire(Immutable):
         # the law itself is checked where it is used, by curve()
         self._curve_rows(np.zeros(self._p.size), 1, np.empty(0))
         self._seal()
+
+    def _restore_kernel(self) -> None:
+        if not hasattr(self, "_geometry"):
+            self._geometry = _core.TireGeometry(self.load, self.contact_length, self.width, self.kx)
 
     def _curve_rows(self, ln_mu: NDArray[np.float64], rows: int, s: NDArray[np.float64]) -> Any:
         return _core.brush_curve_general(
@@ -326,7 +336,5 @@ class GeneralBrushTire(Immutable):
         InvalidParameterError
             ``points`` < 8 or ``xtol`` not in (0, 0.01].
         """
-        p = _core.general_peak(
-            self._run, positive_int("points", points, minimum=0), real("xtol", xtol)
-        )
+        p = _core.general_peak(self._run, integer("points", points), real("xtol", xtol))
         return peak_from_result(p, self.load)

@@ -160,10 +160,10 @@ impl TireGeometry {
         Geometry::new(load, contact_length, width, kx).map(|inner| TireGeometry { inner }).map_err(to_py)
     }
 
-    /// Pickling: rebuilt from (load, contact_length, width, kx).
-    fn __getnewargs__(&self) -> (f64, f64, f64, f64) {
-        let g = &self.inner;
-        (g.load, g.contact_length, g.width, g.kx)
+    /// Pickling (every protocol): rebuilt from (load, contact_length, width, kx).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> (Bound<'py, pyo3::types::PyType>, (f64, f64, f64, f64)) {
+        let g = &slf.get().inner;
+        (slf.get_type(), (g.load, g.contact_length, g.width, g.kx))
     }
 
     /// p_m = 3F_z/(2wl) (Eq. 25), Pa.
@@ -244,7 +244,7 @@ const STATIC_LAWS: [(&str, StaticLaw); 2] =
 /// core (grid of `points` slips, Brent refinement to `xtol`). An exception raised by `f` is
 /// re-raised.
 #[pyfunction]
-fn general_peak(py: Python<'_>, f: &Bound<'_, PyAny>, points: usize, xtol: f64) -> PyResult<PeakResult> {
+fn general_peak(py: Python<'_>, f: &Bound<'_, PyAny>, points: i64, xtol: f64) -> PyResult<PeakResult> {
     let mut failure: Option<PyErr> = None;
     let mut call = |s: &[f64]| -> rubbertrac_core::Result<CurveParts> {
         let parts = (|| -> PyResult<CurveParts> {

@@ -137,8 +137,12 @@ fn relative_line(h: &[f64], y: &[f64]) -> ([f64; 2], f64) {
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
     let n1 = dot(&a1, &a1).sqrt();
     let q1: Vec<f64> = a1.iter().map(|v| v / n1).collect();
-    let r12 = dot(&q1, &a2);
-    let v: Vec<f64> = a2.iter().zip(&q1).map(|(a, q)| a - r12 * q).collect();
+    // classical Gram–Schmidt with one re-orthogonalisation (as accurate as Householder QR)
+    let mut r12 = dot(&q1, &a2);
+    let mut v: Vec<f64> = a2.iter().zip(&q1).map(|(a, q)| a - r12 * q).collect();
+    let again = dot(&q1, &v);
+    v.iter_mut().zip(&q1).for_each(|(x, q)| *x -= again * q);
+    r12 += again;
     let r22 = dot(&v, &v).sqrt();
     let b1 = q1.iter().sum::<f64>();
     let p = if r22 > 1e-12 * dot(&a2, &a2).sqrt() {
@@ -211,6 +215,13 @@ pub fn fit_kraus(
     }
     let (gmin, gmax) = (distinct[0], distinct[distinct.len() - 1]);
     let reference = reference.unwrap_or(gmin);
+    // Only ratios matter: fit the moduli divided by their largest value (any unit, 1e-300 to
+    // 1e300, without under- or overflow), and scale the fitted moduli back.
+    let largest = |v: &[f64]| v.iter().fold(0.0f64, |a, &b| a.max(b));
+    let (s_scale, l_scale) = (largest(storage), largest(loss));
+    let storage: Vec<f64> = storage.iter().map(|v| v / s_scale).collect();
+    let loss: Vec<f64> = loss.iter().map(|v| v / l_scale).collect();
+    let (storage, loss) = (&storage[..], &loss[..]);
     let cost = |lgc: f64, m: f64| solve(amplitude, storage, loss, lgc, m).1;
     let node = |lo: f64, hi: f64, n: usize, i: usize| lo + (hi - lo) * i as f64 / (n - 1) as f64;
     let (a0, a1) = (gmin.log10() - KRAUS_GRID_DECADES, gmax.log10() + KRAUS_GRID_DECADES);
@@ -256,10 +267,10 @@ pub fn fit_kraus(
     let loss_rms = rms(&|a| cc * rel.loss_relative(a), loss);
     Ok(KrausFit {
         model,
-        storage_small: g0,
-        storage_large: ginf,
-        loss_large: cc,
-        loss_max: lmax,
+        storage_small: g0 * s_scale,
+        storage_large: ginf * s_scale,
+        loss_large: cc * l_scale,
+        loss_max: lmax * l_scale,
         storage_rms,
         loss_rms,
         n,

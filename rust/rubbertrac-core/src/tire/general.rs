@@ -314,11 +314,13 @@ pub type CurveParts = (Vec<f64>, Vec<f64>, Vec<f64>);
 /// neighbours to `xtol` in S. `interior` is false when the maximum is at S = 1; the critical slip
 /// is the first grid slip below 1 with α_a = 0, if any.
 ///
+/// A tolerance below what a double resolves near the peak (4ε) is taken as 4ε.
+///
 /// # Errors
 /// `points` outside [8, 10⁶] or `xtol` outside (0, 0.01]; the curve's own errors.
 pub fn peak_numerical(
     mut curve: impl FnMut(&[f64]) -> Result<CurveParts>,
-    points: usize,
+    points: i64,
     xtol: f64,
 ) -> Result<Peak> {
     if !(8..=1_000_000).contains(&points) {
@@ -327,6 +329,8 @@ pub fn peak_numerical(
     if !(xtol > 0.0 && xtol <= 0.01) {
         return Err(Error::parameter("xtol", xtol, "in (0, 0.01]"));
     }
+    let xtol = xtol.max(4.0 * f64::EPSILON);
+    let points = points as usize;
     let (nu, ng) = (points / 2, points - points / 2);
     let mut grid: Vec<f64> = (0..nu).map(|i| i as f64 / (nu - 1) as f64).collect();
     grid.extend((0..ng).map(|i| 10f64.powf(-4.0 + 4.0 * i as f64 / (ng - 1) as f64)));

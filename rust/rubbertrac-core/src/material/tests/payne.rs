@@ -74,3 +74,24 @@ fn fit_refuses_bad_sweeps() {
     let rising: Vec<f64> = g.iter().map(|a| 1.0 + a).collect();
     assert!(fit_kraus(&g, &rising, &one, None).unwrap_err().to_string().contains("Kraus shape"));
 }
+
+#[test]
+fn fit_is_independent_of_the_unit_of_the_moduli() {
+    let g: Vec<f64> = (0..10).map(|i| 10f64.powf(-3.0 + i as f64 / 3.0)).collect();
+    let k = Kraus::new(0.05, 0.5, 1.5, 0.5, 0.0).unwrap();
+    let base = fit_kraus(
+        &g,
+        &g.iter().map(|&a| k.storage_relative(a)).collect::<Vec<_>>(),
+        &g.iter().map(|&a| k.loss_relative(a)).collect::<Vec<_>>(),
+        None,
+    )
+    .unwrap();
+    for (ss, ls) in [(1e200, 1e200), (1e-200, 1e-200), (1e300, 1e-300), (1e6, 1.0)] {
+        let sp: Vec<f64> = g.iter().map(|&a| ss * k.storage_relative(a)).collect();
+        let lo: Vec<f64> = g.iter().map(|&a| ls * k.loss_relative(a)).collect();
+        let f = fit_kraus(&g, &sp, &lo, None).unwrap();
+        assert!((f.model.gamma_c / base.model.gamma_c - 1.0).abs() < 1e-12, "{ss:e}: {f:?}");
+        assert!((f.storage_small / (ss * base.storage_small) - 1.0).abs() < 1e-12);
+        assert!((f.loss_max / (ls * base.loss_max) - 1.0).abs() < 1e-12);
+    }
+}
