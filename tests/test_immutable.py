@@ -24,6 +24,11 @@ def _objects() -> list[Any]:
         rt.BrushTire(4000.0, 0.15, 0.2, 3e7, mu0=1.0, mu_s=1.2, n=0.2),
         rt.GeneralBrushTire(4000.0, 0.15, 0.2, 3e7, mu=(P, (P / PM) ** -0.2), mu_s=1.2),
         rt.FlashTemperature(),
+        rt.Kraus(0.02, storage_ratio=0.4, loss_peak_ratio=2.0),
+        rt.HeightDistribution.empirical(np.random.default_rng(0).normal(size=200)).affine(0.8, 0.2),
+        rt.FrictionModel(
+            rt.Track(2.4, 1e-3, 1e-2, model="eq9"), rt.representative_compound(), tau_s=1e6
+        ),
     ]
 
 
@@ -55,6 +60,14 @@ def test_model_objects_pickle_to_an_equal_working_object(obj: Any) -> None:
         assert back == obj and back.temperature_rise(1e5, 1.0, 1e-2) == obj.temperature_rise(
             1e5, 1.0, 1e-2
         )
+    if hasattr(obj, "gw"):
+        t = np.linspace(-1.0, 2.0, 7)
+        np.testing.assert_array_equal(back.gw(1.5, t), obj.gw(1.5, t))
+    if hasattr(obj, "evaluate") and hasattr(obj, "tire"):
+        a, b = back.evaluate(3e5, 1.0, 20.0), obj.evaluate(3e5, 1.0, 20.0)
+        assert a.mu == b.mu and a.solved == b.solved
+    if isinstance(obj, rt.Kraus):
+        assert back.loss_factor(0.05) == obj.loss_factor(0.05)
     if isinstance(obj, rt.Track):
         assert (back.D, back.xi_perp, back.xi_par, back.sigma) == (
             obj.D,

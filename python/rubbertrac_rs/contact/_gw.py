@@ -9,6 +9,7 @@ from numpy.typing import ArrayLike
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._validation import as_float_array, finite, positive
 
 if TYPE_CHECKING:
@@ -17,7 +18,7 @@ if TYPE_CHECKING:
 __all__ = ["HeightDistribution", "gw"]
 
 
-class HeightDistribution:
+class HeightDistribution(Immutable):
     r"""A height distribution φ for the Greenwood–Williamson functions (docs/model.md §1–2).
 
     Heights are in units of the rms height σ (the normalised gap is t = d/σ). Build one with
@@ -43,6 +44,7 @@ class HeightDistribution:
     scale: float
     shift: float
     _kernel: _core.HeightDistributionKernel
+    _recipe: tuple[tuple[str, tuple[Any, ...]], ...]
 
     def __init__(self) -> None:
         raise TypeError(
@@ -51,17 +53,26 @@ class HeightDistribution:
         )
 
     @classmethod
-    def _new(cls, kernel: _core.HeightDistributionKernel) -> HeightDistribution:
+    def _new(cls, recipe: tuple[tuple[str, tuple[Any, ...]], ...]) -> HeightDistribution:
+        """The distribution built by ``recipe``: a shape (gaussian, empirical, histogram) and
+        the affine maps after it, kept so that the distribution can be rebuilt (pickled)."""
+        (base, args), *steps = recipe
+        kernel = getattr(_core.HeightDistributionKernel, base)(*args)
+        for _, a in steps:
+            kernel = kernel.affine(*a)
         obj = cls.__new__(cls)
-        obj._kernel = kernel
-        obj.kind = kernel.kind()
+        obj._set(_kernel=kernel, _recipe=recipe, kind=kernel.kind())
         obj.mean, obj.std, obj.scale, obj.shift = kernel.moments()
+        obj._seal()
         return obj
+
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        return (HeightDistribution._new, (self._recipe,), {}, {})
 
     @classmethod
     def gaussian(cls) -> HeightDistribution:
         """The standard normal density φ(z) = exp(−z²/2)/√(2π)."""
-        return cls._new(_core.HeightDistributionKernel.gaussian())
+        return cls._new((("gaussian", ()),))
 
     @classmethod
     def empirical(cls, samples: ArrayLike, *, normalize: bool = True) -> HeightDistribution:
@@ -86,7 +97,7 @@ class HeightDistribution:
         if not isinstance(normalize, bool | np.bool_):
             raise InvalidParameterError(f"normalize must be True or False, got {normalize!r}")
         s = as_float_array("samples", samples).reshape(-1)
-        return cls._new(_core.HeightDistributionKernel.empirical(s, bool(normalize)))
+        return cls._new((("empirical", (s, bool(normalize))),))
 
     @classmethod
     def histogram(
@@ -113,7 +124,7 @@ class HeightDistribution:
             raise InvalidParameterError(f"normalize must be True or False, got {normalize!r}")
         e = as_float_array("edges", edges, ndim=(1,))
         c = as_float_array("counts", counts, ndim=(1,))
-        return cls._new(_core.HeightDistributionKernel.histogram(e, c, bool(normalize)))
+        return cls._new((("histogram", (e, c, bool(normalize))),))
 
     @classmethod
     def from_track(cls, track: Track, *, summits: bool = False) -> HeightDistribution:
@@ -131,7 +142,7 @@ class HeightDistribution:
         base = (
             cls.gaussian()
             if track.heights is None
-            else cls._new(_core.HeightDistributionKernel.empirical(track.heights, False))
+            else cls._new((("empirical", (track.heights, False)),))
         )
         if summits:
             return base.affine(track.summit_scale, track.summit_shift / track.sigma)
@@ -147,7 +158,8 @@ class HeightDistribution:
         InvalidParameterError
             ``scale`` not finite and > 0, ``shift`` not finite.
         """
-        return self._new(self._kernel.affine(positive("scale", scale), finite("shift", shift)))
+        step = ("affine", (positive("scale", scale), finite("shift", shift)))
+        return self._new((*self._recipe, step))
 
     def gw(self, n: float, t: ArrayLike) -> Any:
         """F_n(t) of this distribution; see :func:`gw`."""

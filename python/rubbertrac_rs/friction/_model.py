@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import (
     DEFAULT_HYSTERESIS_PREFACTOR,
     DEFAULT_SPECTRUM_LENGTH,
@@ -201,7 +202,7 @@ def _as_track(track: Any) -> Track:
     return track
 
 
-class FrictionModel:
+class FrictionModel(Immutable):
     r"""μ_hys, μ_adh and μ_k of a compound on a track over load, speed and temperature.
 
     The chain of docs/model.md §3–4 (Heinrich & Klüppel 2008, Eqs. 10–17), per point
@@ -349,6 +350,17 @@ class FrictionModel:
         self.track, self.material, self.tau_s, self.b = tr, material, tau_s, bb
         self.hysteresis_prefactor = hysteresis_prefactor if name is None else name
         self.distribution = dist
+        self._seal()
+
+    def _reconstruct(self) -> tuple[Any, tuple[Any, ...], dict[str, Any], dict[str, Any]]:
+        kwargs = {
+            "tau_s": self.tau_s,
+            "b": self.b,
+            "hysteresis_prefactor": self.hysteresis_prefactor,
+            "spectrum_length": self.spectrum_length,
+            "thermal": self.thermal,
+        }
+        return (_rebuild_model, (self.track, self.material), kwargs, {})
 
     def evaluate(self, pressure: ArrayLike, velocity: ArrayLike, temperature: ArrayLike) -> Any:
         """The friction chain at broadcast points (NumPy broadcasting rules).
@@ -746,3 +758,11 @@ def _ratio(a: float, b: float) -> float:
             "ratio of the regions is not defined"
         )
     return a / b
+
+
+def _rebuild_model(track: Track, material: MasterCurve, **kwargs: Any) -> FrictionModel:
+    """A FrictionModel from its arguments (unpickling): its DescriptorWarning was given when it
+    was built, and is not repeated."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DescriptorWarning)
+        return FrictionModel(track, material, **kwargs)
