@@ -300,7 +300,7 @@ def test_eq9_implied_cz_is_the_expected_cz_of_a_long_fine_track(d):
     s = _core.synth_psd(d, xp, xl, n, dx, "eq9")
     disc = expected_cz(s, n, dx, ks)
     lag = ks * dx
-    cont = _core.spectrum_hdc(d, xp, xl, lag, "eq9")
+    cont = _core.descriptor_hdc(d, xp, xl, lag, "eq9")
     np.testing.assert_allclose(cont, eq9_implied_cz(d, xp, xl, lag), rtol=1e-10)
     f_n, df = 1 / (2 * dx), 1 / (n * dx)
     nyq = np.array([_core.tail_integral(beta, math.pi * k) for k in ks])
@@ -318,7 +318,7 @@ def test_eq9_fit_is_exact_on_the_exact_eq9_implied_cz():
         dx, n = xl / 100, 30_000
         k = np.arange(1, n // 5)
         h = rt.HeightDifferenceCorrelation(
-            lag=k * dx, cz=_core.spectrum_hdc(d, xp, xl, k * dx, "eq9"),
+            lag=k * dx, cz=_core.descriptor_hdc(d, xp, xl, k * dx, "eq9"),
             count=(n - k).astype(np.int64), dx=dx,
         )  # fmt: skip
         fit = rt.fit_self_affine(h, model="eq9")

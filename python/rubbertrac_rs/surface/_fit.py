@@ -129,19 +129,20 @@ class SelfAffine:
         """rms height σ (m) from the C_z plateau 2σ² of the model: ξ⊥/√2 for Eq. 8
         (plateau ξ⊥²); ξ⊥ √(½ + 3 − D) for the C_z implied by Eq. 9, whose plateau
         ξ⊥² (1 + 2(3 − D)) includes the variance of the spectrum's flat part below 1/ξ∥."""
-        if self.model == "eq9":
-            return self.xi_perp * math.sqrt(0.5 + 3.0 - self.D)
-        return self.xi_perp / math.sqrt(2.0)
+        return self._values().sigma
 
     @property
     def topothesy(self) -> float:
         """Topothesy k = (3 − D) ξ⊥² ξ∥ (m³), the plateau of the PSD in Eq. 9."""
-        return (3.0 - self.D) * self.xi_perp**2 * self.xi_par
+        return self._values().topothesy
 
     @property
     def f_min(self) -> float:
         """Lower cut-off frequency f_min = 1/ξ∥ of Eq. 9 (cycles per metre)."""
-        return 1.0 / self.xi_par
+        return self._values().f_min
+
+    def _values(self) -> _core.DescriptorValues:
+        return _core.descriptor_values(self.D, self.xi_perp, self.xi_par, self.model)
 
     def hdc(self, lag: ArrayLike) -> NDArray[np.float64]:
         r"""C_z at lags λ ≥ 0 (m), in m², vectorised, of the ``model``.
@@ -159,14 +160,10 @@ class SelfAffine:
         NaN propagates; a negative lag raises :class:`InvalidParameterError`.
         """
         lam = _real_array("lag", lag)
-        if np.any(lam < 0):
-            raise InvalidParameterError(f"lag must be >= 0, got {lam[lam < 0].ravel()[0]}")
-        if self.model == "eq9":
-            flat = np.ascontiguousarray(lam.ravel())
-            cz = _core.spectrum_hdc(self.D, self.xi_perp, self.xi_par, flat, "eq9")
-            return np.asarray(cz.reshape(lam.shape), dtype=np.float64)
-        t = np.minimum(lam / self.xi_par, 1.0)
-        return np.asarray(self.xi_perp**2 * t ** (6.0 - 2.0 * self.D), dtype=np.float64)
+        cz = _core.descriptor_hdc(
+            self.D, self.xi_perp, self.xi_par, np.ascontiguousarray(lam.ravel()), self.model
+        )
+        return cz.reshape(lam.shape)
 
     def psd(self, f: ArrayLike) -> NDArray[np.float64]:
         r"""One-sided PSD of Eq. 9 at frequencies f ≥ 0 (cycles/m), in m³, vectorised.
@@ -177,10 +174,10 @@ class SelfAffine:
         frequency raises :class:`InvalidParameterError`.
         """
         fr = _real_array("f", f)
-        if np.any(fr < 0):
-            raise InvalidParameterError(f"f must be >= 0, got {fr[fr < 0].ravel()[0]}")
-        t = np.maximum(fr * self.xi_par, 1.0)
-        return np.asarray(self.topothesy * t ** (2.0 * self.D - 7.0), dtype=np.float64)
+        s = _core.descriptor_psd(
+            self.D, self.xi_perp, self.xi_par, np.ascontiguousarray(fr.ravel())
+        )
+        return s.reshape(fr.shape)
 
     def __repr__(self) -> str:
         shape = "" if self.model == "eq8" else f", model={self.model!r}"

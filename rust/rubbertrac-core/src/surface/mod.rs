@@ -4,6 +4,7 @@
 //! NaN marks a dropout. A *scan* is a row-major 2-D array whose rows are profiles; statistics of
 //! a scan pool the sums and pair counts of its rows (never average per-row results).
 
+pub mod descriptors;
 pub mod distribution;
 pub mod fit;
 pub mod hdc;

@@ -337,7 +337,7 @@ impl SelfAffineSpectrum {
         check_positive("xi_par", xi_par)?;
         let h = 3.0 - d;
         let (level, corner) = match model {
-            SpectrumModel::Eq9 => ((3.0 - d) * xi_perp * xi_perp * xi_par, 1.0 / xi_par),
+            SpectrumModel::Eq9 => (crate::surface::descriptors::topothesy(d, xi_perp, xi_par), 1.0 / xi_par),
             SpectrumModel::Eq8 => {
                 let c_beta = cz_power_law_integral(2.0 * h + 1.0)?;
                 let fc = ((2.0 * h + 1.0) / (2.0 * h * c_beta)).powf(1.0 / (2.0 * h)) / (2.0 * PI * xi_par);

@@ -4,6 +4,7 @@
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::prelude::*;
+use rubbertrac_core::surface::descriptors;
 use rubbertrac_core::surface::fit::{self, HdcModel, Plateau, SelfAffineFit};
 use rubbertrac_core::surface::synth::{self, SelfAffineSpectrum, SpectrumModel, TailMethod};
 
@@ -63,15 +64,7 @@ fn fit_hdc<'py>(
     lag_range: Option<(f64, f64)>,
     model: &str,
 ) -> PyResult<SelfAffineFitResult> {
-    let model = match model {
-        "eq8" => HdcModel::Eq8,
-        "eq9" => HdcModel::Eq9,
-        other => {
-            return Err(InvalidParameterError::new_err(format!(
-                "model must be 'eq8' or 'eq9', got {other:?}"
-            )))
-        }
-    };
+    let model = hdc_model(model)?;
     let (lag, cz) = (slice1("lag", &lag)?, slice1("cz", &cz)?);
     let count =
         count.as_slice().map_err(|_| InvalidDataError::new_err("count: array must be C-contiguous int64"))?;
@@ -96,10 +89,39 @@ fn tail_integral(beta: f64, a: f64, method: &str) -> PyResult<f64> {
     synth::tail_integral(beta, a, method).map_err(to_py)
 }
 
-/// The C_z (m²) of a synthesis spectrum, continuous in f, at lags (m): the C_z implied by
-/// Eq. 9 for "eq9".
+fn hdc_model(model: &str) -> PyResult<HdcModel> {
+    match model {
+        "eq8" => Ok(HdcModel::Eq8),
+        "eq9" => Ok(HdcModel::Eq9),
+        other => Err(InvalidParameterError::new_err(format!("model must be 'eq8' or 'eq9', got {other:?}"))),
+    }
+}
+
+/// What the descriptors say by themselves (`rubbertrac_core::surface::descriptors`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct DescriptorValues {
+    /// rms height σ (m) of the model's C_z plateau.
+    sigma: f64,
+    /// Topothesy k = (3 − D) ξ⊥² ξ∥ (m³) of Eq. 9.
+    topothesy: f64,
+    /// f_min = 1/ξ∥ (cycles/m).
+    f_min: f64,
+}
+
+/// σ, k and f_min of the descriptors under `model` ("eq8" | "eq9").
 #[pyfunction]
-fn spectrum_hdc<'py>(
+fn descriptor_values(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<DescriptorValues> {
+    SelfAffineSpectrum::new(d, xi_perp, xi_par, SpectrumModel::Eq9).map_err(to_py)?;
+    Ok(DescriptorValues {
+        sigma: descriptors::sigma(d, xi_perp, hdc_model(model)?),
+        topothesy: descriptors::topothesy(d, xi_perp, xi_par),
+        f_min: 1.0 / xi_par,
+    })
+}
+
+/// C_z (m²) at lags (m, ≥ 0) of `model`: Eq. 8, or the C_z implied by Eq. 9 ("eq9").
+#[pyfunction]
+fn descriptor_hdc<'py>(
     py: Python<'py>,
     d: f64,
     xi_perp: f64,
@@ -107,9 +129,22 @@ fn spectrum_hdc<'py>(
     lag: PyReadonlyArray1<'py, f64>,
     model: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let spec = spectrum(d, xi_perp, xi_par, model)?;
-    let lag = slice1("lag", &lag)?;
-    let out: Vec<f64> = py.detach(|| lag.iter().map(|&l| spec.hdc(l)).collect());
+    let (model, lag) = (hdc_model(model)?, slice1("lag", &lag)?);
+    let out = py.detach(|| descriptors::hdc(d, xi_perp, xi_par, model, lag)).map_err(to_py)?;
+    Ok(out.into_pyarray(py))
+}
+
+/// Eq. 9's one-sided PSD (m³) at frequencies f ≥ 0 (cycles/m).
+#[pyfunction]
+fn descriptor_psd<'py>(
+    py: Python<'py>,
+    d: f64,
+    xi_perp: f64,
+    xi_par: f64,
+    f: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let f = slice1("f", &f)?;
+    let out = py.detach(|| descriptors::psd(d, xi_perp, xi_par, f)).map_err(to_py)?;
     Ok(out.into_pyarray(py))
 }
 
@@ -240,6 +275,9 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(synth_psd, m)?)?;
     m.add_function(wrap_pyfunction!(synth_corner, m)?)?;
     m.add_function(wrap_pyfunction!(tail_integral, m)?)?;
-    m.add_function(wrap_pyfunction!(spectrum_hdc, m)?)?;
+    m.add_class::<DescriptorValues>()?;
+    m.add_function(wrap_pyfunction!(descriptor_values, m)?)?;
+    m.add_function(wrap_pyfunction!(descriptor_hdc, m)?)?;
+    m.add_function(wrap_pyfunction!(descriptor_psd, m)?)?;
     Ok(())
 }

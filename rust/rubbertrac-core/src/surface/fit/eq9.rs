@@ -148,7 +148,7 @@ fn eq9_log_model(theta: &[f64; 3], lag: &[f64], out: &mut [f64]) -> Result<()> {
     let [d, ln_perp, ln_par] = *theta;
     let tail = TailIntegral::new(7.0 - 2.0 * d)?;
     let (xi_perp, xi_par) = (ln_perp.exp(), ln_par.exp());
-    let (level, corner) = ((3.0 - d) * xi_perp * xi_perp * xi_par, 1.0 / xi_par);
+    let (level, corner) = (crate::surface::descriptors::topothesy(d, xi_perp, xi_par), 1.0 / xi_par);
     for (o, &l) in out.iter_mut().zip(lag) {
         *o = flat_power_law_hdc(&tail, level, corner, l).ln();
     }
