@@ -119,6 +119,7 @@ def test_the_python_layer_declares_no_default_of_its_own_but_reads_the_cores() -
     assert p["max_gap"].default == lim["psd_max_gap"]
     assert p["max_bridged_fraction"].default == lim["psd_max_bridged_fraction"]
     assert _validation.MAX_ABS_HEIGHT == lim["max_abs_height"]
+    assert lim["zero_celsius_kelvin"] == 273.15 and lim["general_pm_cover_rtol"] > 0
     named = dict(_core.named_readings())
     fm = inspect.signature(rt.FrictionModel).parameters
     assert fm["spectrum_length"].default == named["spectrum_length"]

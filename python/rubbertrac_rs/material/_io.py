@@ -33,6 +33,7 @@ from numpy.typing import NDArray
 
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._tokens import NAN_TOKENS, BadToken, classify, decode, to_floats
+from rubbertrac_rs._validation import CORE_LIMITS
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.material._shift import ShiftTable
 
@@ -83,7 +84,7 @@ _UNITS: dict[str, tuple[str, float, float]] = {
     "c": ("temperature", 1.0, 0.0),
     "°c": ("temperature", 1.0, 0.0),
     "degc": ("temperature", 1.0, 0.0),
-    "k": ("temperature", 1.0, -273.15),
+    "k": ("temperature", 1.0, -CORE_LIMITS["zero_celsius_kelvin"]),
     "%": ("fraction", 1e-2, 0.0),
     "-": ("dimensionless", 1.0, 0.0),
     "": ("dimensionless", 1.0, 0.0),
@@ -350,7 +351,9 @@ def _shiftlist(path: Path, sh: Any) -> dict[str, Any]:
         if head.startswith("ref"):
             m = re.search(r"(-?\d+(?:\.\d+)?)\s*°?\s*([CK])?", str(row[1]))
             if m:
-                t = float(m.group(1)) - (273.15 if m.group(2) == "K" else 0.0)
+                t = float(m.group(1)) - (
+                    CORE_LIMITS["zero_celsius_kelvin"] if m.group(2) == "K" else 0.0
+                )
                 meta["t_ref_nominal"] = t
         elif head == "wlf":
             c = [re.search(r":\s*(-?\d+(?:\.\d+)?)", str(v)) for v in row[1:3]]

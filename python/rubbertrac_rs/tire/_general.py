@@ -19,7 +19,7 @@ from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import DEFAULT_TIRE_STATIC_LAW, TIRE_STATIC_FIT_DECADES
-from rubbertrac_rs._validation import as_float_array, integer, positive, real
+from rubbertrac_rs._validation import CORE_LIMITS, as_float_array, integer, positive, real
 from rubbertrac_rs.tire._brush import (
     BrushCurve,
     BrushPeak,
@@ -268,7 +268,7 @@ class GeneralBrushTire(Immutable):
                 f"{name}: values {p[i]} and {p[i + 1]} at indices {i}, {i + 1}; "
                 "pressures must be strictly increasing"
             )
-        if p[-1] < self.p_m * (1 - 1e-9):
+        if p[-1] < self.p_m * (1 - CORE_LIMITS["general_pm_cover_rtol"]):
             raise InvalidDataError(
                 f"{name}: the last pressure {p[-1]} Pa is below the peak pressure "
                 f"p_m = {self.p_m} Pa of the patch; the law must cover [0, p_m]"

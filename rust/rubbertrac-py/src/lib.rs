@@ -80,6 +80,8 @@ fn limits() -> Vec<(&'static str, f64)> {
         ("despike_max_passes", t::DESPIKE_MAX_PASSES as f64),
         ("psd_max_gap", t::PSD_DEFAULT_MAX_GAP as f64),
         ("psd_max_bridged_fraction", t::PSD_DEFAULT_MAX_BRIDGED_FRACTION),
+        ("zero_celsius_kelvin", rubbertrac_core::material::shift::ZERO_CELSIUS_IN_KELVIN),
+        ("general_pm_cover_rtol", t::GENERAL_PM_COVER_RTOL),
     ]
 }
 
