@@ -47,6 +47,18 @@ impl ShearStrength {
                 format!("value {} at index {i}; must be finite and > 0 (Pa)", tau[i]),
             ));
         }
+        // in the user's velocities, not their logarithms the table is built on
+        if let Some(i) = velocity.windows(2).position(|w| w[1] <= w[0]) {
+            return Err(Error::data(
+                "tau_s",
+                format!(
+                    "velocities {} and {} m/s at indices {i}, {}; they must be strictly increasing",
+                    velocity[i],
+                    velocity[i + 1],
+                    i + 1
+                ),
+            ));
+        }
         let x: Vec<f64> = velocity.iter().map(|v| v.log10()).collect();
         let y: Vec<f64> = tau.iter().map(|v| v.log10()).collect();
         Pchip::new("tau_s velocity", x, "tau_s", y).map(Self::Table)
@@ -63,7 +75,7 @@ impl ShearStrength {
                     return Err(Error::data(
                         "velocity",
                         format!(
-                            "v = {velocity} m/s lies outside the tau_s table ({:e} … {:e} m/s)",
+                            "v = {velocity} m/s lies outside the tau_s table ({:.6e} … {:.6e} m/s)",
                             10f64.powf(a),
                             10f64.powf(b)
                         ),

@@ -79,3 +79,12 @@ fn full_contact_is_unsolved_with_every_number_nan() {
         assert!(col[1].is_nan());
     }
 }
+
+#[test]
+fn a_tau_s_table_names_the_velocities_as_given() {
+    let e = ShearStrength::table(&[1.0, 0.01], &[1e6, 2e6]).unwrap_err().to_string();
+    assert!(e.contains("velocities 1 and 0.01 m/s"), "{e}");
+    let t = ShearStrength::table(&[0.01, 30.0], &[1e6, 2e6]).unwrap();
+    let e = t.at(100.0).unwrap_err().to_string();
+    assert!(e.contains("1.000000e-2") && e.contains("3.000000e1"), "{e}");
+}
