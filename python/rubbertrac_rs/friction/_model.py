@@ -603,7 +603,7 @@ class FrictionModel(Immutable):
             The friction model does not hold down to p_m/10 at the vehicle speed or the
             velocity floor (the message says what to change).
         """
-        from rubbertrac_rs.tire._general import GeneralBrushTire
+        from rubbertrac_rs.tire._general import PRESSURE_POINTS_PER_DECADE, GeneralBrushTire
 
         vmin = positive("min_velocity", min_velocity)
         dec = positive("pressure_decades", pressure_decades)
@@ -612,7 +612,7 @@ class FrictionModel(Immutable):
         t = finite("temperature", temperature)
         vx = positive("vehicle_speed", vehicle_speed)
         pm = _core.TireGeometry(load, contact_length, width, kx).peak_pressure  # Eq. 25
-        k = max(int(math.ceil(dec * 40)), 2)
+        k = max(int(math.ceil(dec * PRESSURE_POINTS_PER_DECADE)), 2)
         grid = pm * 10.0 ** (np.linspace(-dec, 0.0, k + 1))
         grid[-1] = pm
         holding = TIRE_MIN_HOLDING_RATIO * pm
