@@ -147,7 +147,10 @@ class Kraus(Immutable):
         For fixed (γ_c, m) both equations are linear in their moduli (G′_0, G′_∞ and
         G″_∞, G″_max), solved by least squares in relative residuals; (log γ_c, m) is found
         by a grid search refined by nested Brent minimisations (in the Rust core). Moduli may
-        be in any unit (only ratios are kept).
+        be in any unit (only ratios are kept). The search covers m in [0.2, 2.0] (the
+        refinement reaches about 0.13–2.07), the range of filled rubbers (0.5–0.6 for carbon
+        black), and γ_c from a decade below the smallest to a decade above the largest
+        amplitude of the sweep.
 
         Parameters
         ----------
