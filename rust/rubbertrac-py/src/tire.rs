@@ -253,8 +253,7 @@ fn general_peak(py: Python<'_>, f: &Bound<'_, PyAny>, points: i64, xtol: f64) ->
             Ok((get("mu")?, get("adhesion_ratio")?, get("sliding_ratio")?))
         })();
         match parts {
-            Ok(p) if p.0.len() == s.len() && p.1.len() == s.len() && p.2.len() == s.len() => Ok(p),
-            Ok(_) => Err(rubbertrac_core::Error::data("f", "the curve returned arrays of another length")),
+            Ok(p) => Ok(p), // the core checks the lengths
             Err(e) => {
                 failure.get_or_insert(e);
                 Err(rubbertrac_core::Error::data("f", "the curve raised an exception"))

@@ -331,6 +331,14 @@ pub fn peak_numerical(
     }
     let xtol = xtol.max(4.0 * f64::EPSILON);
     let points = points as usize;
+    // the curve must give one value of each part per slip (it is the caller's)
+    let mut curve = |s: &[f64]| -> Result<CurveParts> {
+        let parts = curve(s)?;
+        if parts.0.len() != s.len() || parts.1.len() != s.len() || parts.2.len() != s.len() {
+            return Err(Error::data("curve", format!("parts of another length than the {} slips", s.len())));
+        }
+        Ok(parts)
+    };
     let (nu, ng) = (points / 2, points - points / 2);
     let mut grid: Vec<f64> = (0..nu).map(|i| i as f64 / (nu - 1) as f64).collect();
     grid.extend((0..ng).map(|i| 10f64.powf(-4.0 + 4.0 * i as f64 / (ng - 1) as f64)));

@@ -99,4 +99,6 @@ fn numerical_peak_of_the_power_law_model_is_its_closed_form() {
     }
     let flat = |s: &[f64]| Ok((vec![1.0; s.len()], vec![0.0; s.len()], vec![1.0; s.len()]));
     assert!(peak_numerical(flat, 4, 1e-10).is_err() && peak_numerical(flat, 100, 0.5).is_err());
+    let short = |_: &[f64]| Ok((vec![1.0], vec![0.0], vec![1.0]));
+    assert!(peak_numerical(short, 100, 1e-10).is_err());
 }
