@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
-from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs._validation import as_float_array, real
 
 if TYPE_CHECKING:
     from rubbertrac_rs.surface._track import Track
@@ -62,7 +62,12 @@ class HeightDistribution(Immutable):
             kernel = kernel.affine(*a)
         obj = cls.__new__(cls)
         obj._set(_kernel=kernel, _recipe=recipe, kind=kernel.kind())
-        obj.mean, obj.std, obj.scale, obj.shift = kernel.moments()
+        obj.mean, obj.std, obj.scale, obj.shift = (
+            kernel.mean,
+            kernel.std,
+            kernel.scale,
+            kernel.shift,
+        )
         obj._seal()
         return obj
 
@@ -158,7 +163,7 @@ class HeightDistribution(Immutable):
         InvalidParameterError
             ``scale`` not finite and > 0, ``shift`` not finite.
         """
-        step = ("affine", (positive("scale", scale), finite("shift", shift)))
+        step = ("affine", (real("scale", scale), real("shift", shift)))  # checked by the core
         return self._new((*self._recipe, step))
 
     def gw(self, n: float, t: ArrayLike) -> Any:
@@ -217,17 +222,13 @@ def gw(n: float, t: ArrayLike, distribution: HeightDistribution) -> Any:
     >>> round(rt.gw(1.5, 1.0, rt.HeightDistribution.gaussian()), 6)
     0.075668
     """
-    order = finite("n", n)
-    if order < 0:
-        raise InvalidParameterError(f"n must be >= 0, got {order}")
+    order = real("n", n)  # the core checks n >= 0, finite
     if not isinstance(distribution, HeightDistribution):
         raise InvalidParameterError(
             f"distribution must be a HeightDistribution, got {type(distribution).__name__}"
         )
     arr = as_float_array("t", t, allow_empty=True)
     shape = np.shape(t) if np.ndim(t) > 0 else ()
-    if arr.size == 0:
-        return np.empty(shape)
     out = _core.gw(order, arr.reshape(-1), distribution._kernel).reshape(shape)
     bad = ~np.isfinite(out)
     if bad.any():

@@ -124,14 +124,15 @@ def height_difference_correlation(
             )
 
     if lags is None:
-        _, cz, count = _core.hdc_all(arr, k_max)
+        h = _core.hdc_all(arr, k_max)
         lag = np.arange(1, k_max + 1, dtype=np.float64)
     else:
         ks = _lag_samples(lags, dx, k_max, n, positive_int("n_lags", n_lags))
-        k, cz, count = _core.hdc_at(arr, ks)
-        lag = k.astype(np.float64)
+        h = _core.hdc_at(arr, ks)
+        assert h.lags is not None  # listed lags come back listed
+        lag = h.lags.astype(np.float64)
     lag *= dx  # in place: a long profile's lag array is as large as the input
-    return HeightDifferenceCorrelation(lag=lag, cz=cz, count=count, dx=dx)
+    return HeightDifferenceCorrelation(lag=lag, cz=h.cz, count=h.count, dx=dx)
 
 
 def _lag_samples(lags: Any, dx: float, k_max: int, n: int, n_lags: int) -> NDArray[np.int64]:

@@ -68,11 +68,28 @@ impl HeightDistributionKernel {
         }
     }
 
-    /// (mean, std, scale, shift).
-    fn moments(&self) -> (f64, f64, f64, f64) {
-        let (m, s) = self.inner.moments();
-        let (a, b) = self.inner.affine_map();
-        (m, s, a, b)
+    /// Mean of the distribution (units of σ).
+    #[getter]
+    fn mean(&self) -> f64 {
+        self.inner.moments().0
+    }
+
+    /// Standard deviation (units of σ).
+    #[getter]
+    fn std(&self) -> f64 {
+        self.inner.moments().1
+    }
+
+    /// The affine map's scale.
+    #[getter]
+    fn scale(&self) -> f64 {
+        self.inner.affine_map().0
+    }
+
+    /// The affine map's shift.
+    #[getter]
+    fn shift(&self) -> f64 {
+        self.inner.affine_map().1
     }
 }
 

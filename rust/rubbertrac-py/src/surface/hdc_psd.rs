@@ -23,37 +23,42 @@ pub struct PsdResult {
     bridged: usize,
 }
 
-type Array<'py, T> = Bound<'py, PyArray1<T>>;
-/// (lags in samples, or None for every lag 1..=len(cz); cz; count)
-type HdcArrays<'py> = (Option<Array<'py, i64>>, Array<'py, f64>, Array<'py, i64>);
+/// A height-difference correlation (`rubbertrac_core::surface::hdc::Hdc`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct HdcResult {
+    /// Lags in samples, or None for every lag 1..=len(cz).
+    lags: Option<Py<PyArray1<i64>>>,
+    /// C_z (m²) at each lag.
+    cz: Py<PyArray1<f64>>,
+    /// Pairs of finite heights at each lag.
+    count: Py<PyArray1<i64>>,
+}
 
-fn hdc_arrays<'py>(py: Python<'py>, h: hdc::Hdc) -> HdcArrays<'py> {
+fn hdc_result(py: Python<'_>, h: hdc::Hdc) -> HdcResult {
     let lags = match h.lags {
         hdc::Lags::Consecutive { .. } => None,
-        hdc::Lags::Listed(v) => Some(v.iter().map(|&k| k as i64).collect::<Vec<i64>>().into_pyarray(py)),
+        hdc::Lags::Listed(v) => {
+            Some(v.iter().map(|&k| k as i64).collect::<Vec<i64>>().into_pyarray(py).unbind())
+        }
     };
-    (lags, h.cz.into_pyarray(py), h.count.into_pyarray(py))
+    HdcResult { lags, cz: h.cz.into_pyarray(py).unbind(), count: h.count.into_pyarray(py).unbind() }
 }
 
-/// (None, cz, count) at every lag 1..=max_lag (samples), Eq. 7 by FFT.
+/// C_z at every lag 1..=max_lag (samples), Eq. 7 by FFT.
 #[pyfunction]
-fn hdc_all<'py>(
-    py: Python<'py>,
-    z: PyReadonlyArrayDyn<'py, f64>,
-    max_lag: usize,
-) -> PyResult<HdcArrays<'py>> {
+fn hdc_all<'py>(py: Python<'py>, z: PyReadonlyArrayDyn<'py, f64>, max_lag: usize) -> PyResult<HdcResult> {
     let p = profiles("z", &z)?;
     let h = py.detach(|| hdc::height_difference_correlation(p, max_lag)).map_err(to_py)?;
-    Ok(hdc_arrays(py, h))
+    Ok(hdc_result(py, h))
 }
 
-/// (lags, cz, count) at the given lags (samples, strictly increasing).
+/// C_z at the given lags (samples, strictly increasing).
 #[pyfunction]
 fn hdc_at<'py>(
     py: Python<'py>,
     z: PyReadonlyArrayDyn<'py, f64>,
     lags: PyReadonlyArray1<'py, i64>,
-) -> PyResult<HdcArrays<'py>> {
+) -> PyResult<HdcResult> {
     let p = profiles("z", &z)?;
     let lags: Vec<usize> = lags
         .as_array()
@@ -64,7 +69,7 @@ fn hdc_at<'py>(
         })
         .collect::<PyResult<_>>()?;
     let h = py.detach(|| hdc::height_difference_correlation_at(p, &lags)).map_err(to_py)?;
-    Ok(hdc_arrays(py, h))
+    Ok(hdc_result(py, h))
 }
 
 const WINDOWS: [(&str, Window); 4] = [
@@ -128,6 +133,7 @@ fn psd_welch<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PsdResult>()?;
+    m.add_class::<HdcResult>()?;
     m.add_function(wrap_pyfunction!(psd_periodogram, m)?)?;
     m.add_function(wrap_pyfunction!(psd_welch, m)?)?;
     m.add_function(wrap_pyfunction!(hdc_all, m)?)?;
