@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs._validation import finite, positive_int
+from rubbertrac_rs._validation import positive_int, real
 
 __all__ = ["synthesize_profile"]
 
@@ -115,12 +115,12 @@ def synthesize_profile(
     >>> z.shape
     (3, 4096)
     """
-    d = finite("D", D)
-    xp = finite("xi_perp", xi_perp)
-    xl = finite("xi_par", xi_par)
-    step = finite("dx", dx)
-    npts = positive_int("n", n, minimum=2)
-    nrows = positive_int("rows", rows)
+    # type conversions only: the core checks every domain
+    d, xp, xl, step = (
+        real(k, v) for k, v in (("D", D), ("xi_perp", xi_perp), ("xi_par", xi_par), ("dx", dx))
+    )
+    # counts cross as unsigned integers: their lower bounds are checked here, before that
+    npts, nrows = positive_int("n", n, minimum=2), positive_int("rows", rows)
     if model not in _MODELS:
         raise InvalidParameterError(f"model must be 'eq8' or 'eq9', got {model!r}")
     z = _core.synthesize(d, xp, xl, npts, step, nrows, _seed(seed), model)
