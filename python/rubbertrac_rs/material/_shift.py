@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
-from rubbertrac_rs._validation import as_float_array, finite, positive
+from rubbertrac_rs._validation import as_float_array, finite, real
 
 __all__ = ["WLF", "Arrhenius", "ShiftTable", "ShiftFit", "GAS_CONSTANT"]
 
@@ -179,9 +179,9 @@ class WLF(_ShiftBase):
 
     def __post_init__(self) -> None:
         c1, c2, t_ref = (
-            positive("c1", self.c1),
-            positive("c2", self.c2),
-            finite("t_ref", self.t_ref),
+            real("c1", self.c1),
+            real("c2", self.c2),
+            real("t_ref", self.t_ref),
         )
         for name, v in (("c1", c1), ("c2", c2), ("t_ref", t_ref)):
             object.__setattr__(self, name, v)
@@ -198,7 +198,7 @@ class WLF(_ShiftBase):
         InvalidParameterError, InvalidDataError
             ``t_ref`` not finite, or at or below the singularity T_ref − C₂.
         """
-        _, (c1, c2, tr) = self._kernel.with_reference(finite("t_ref", t_ref)).parameters()
+        _, (c1, c2, tr) = self._kernel.with_reference(real("t_ref", t_ref)).parameters()
         return WLF(c1, c2, tr)
 
     @classmethod
@@ -269,8 +269,8 @@ class Arrhenius(_ShiftBase):
 
     def __post_init__(self) -> None:
         ea, t_ref = (
-            positive("activation_energy", self.activation_energy),
-            finite("t_ref", self.t_ref),
+            real("activation_energy", self.activation_energy),
+            real("t_ref", self.t_ref),
         )
         object.__setattr__(self, "activation_energy", ea)
         object.__setattr__(self, "t_ref", t_ref)
@@ -279,7 +279,7 @@ class Arrhenius(_ShiftBase):
 
     def with_reference(self, t_ref: float) -> Arrhenius:
         """The same E_a referred to ``t_ref`` (°C)."""
-        self._kernel.with_reference(finite("t_ref", t_ref))
+        self._kernel.with_reference(real("t_ref", t_ref))
         return Arrhenius(self.activation_energy, float(t_ref))
 
     @classmethod
@@ -369,7 +369,7 @@ class ShiftTable(_ShiftBase):
 
     def with_reference(self, t_ref: float) -> ShiftTable:
         """The table less log10 a_T(t_ref), so that a_T(t_ref) = 1; ``t_ref`` inside the table."""
-        return ShiftTable._from_kernel(self._kernel.with_reference(finite("t_ref", t_ref)))
+        return ShiftTable._from_kernel(self._kernel.with_reference(real("t_ref", t_ref)))
 
     def __repr__(self) -> str:
         return (
