@@ -96,8 +96,8 @@ def _restore(
 
 
 def _restore_attributes(cls: type[Immutable], attrs: dict[str, Any]) -> Immutable:
-    """An object of ``cls`` with the pickled attributes (unpickling)."""
+    """An object of ``cls`` with the pickled attributes (unpickling): the path of
+    :meth:`Immutable.__setstate__`, which earlier versions' attribute pickles take too."""
     obj = object.__new__(cls)
-    for name, value in attrs.items():
-        object.__setattr__(obj, name, value)
+    obj.__setstate__(attrs)
     return obj

@@ -60,6 +60,12 @@ class HeightDistribution(Immutable):
         kernel = getattr(_core.HeightDistributionKernel, base)(*args)
         for _, a in steps:
             kernel = kernel.affine(*a)
+        return cls._wrap(kernel, recipe)
+
+    @classmethod
+    def _wrap(
+        cls, kernel: _core.HeightDistributionKernel, recipe: tuple[tuple[str, tuple[Any, ...]], ...]
+    ) -> HeightDistribution:
         obj = cls.__new__(cls)
         obj._set(_kernel=kernel, _recipe=recipe, kind=kernel.kind())
         obj.mean, obj.std, obj.scale, obj.shift = (
@@ -163,8 +169,9 @@ class HeightDistribution(Immutable):
         InvalidParameterError
             ``scale`` not finite and > 0, ``shift`` not finite.
         """
-        step = ("affine", (real("scale", scale), real("shift", shift)))  # checked by the core
-        return self._new((*self._recipe, step))
+        a = (real("scale", scale), real("shift", shift))  # checked by the core
+        # the shape's kernel is shared (an empirical one is not sorted again)
+        return self._wrap(self._kernel.affine(*a), (*self._recipe, ("affine", a)))
 
     def gw(self, n: float, t: ArrayLike) -> Any:
         """F_n(t) of this distribution; see :func:`gw`."""

@@ -3,9 +3,29 @@
 //! height of either model. The one home of these relations (the fits and the synthesis use
 //! them too).
 
-use crate::error::{Error, Result};
+use crate::error::{check_fractal_dimension, check_positive, Error, Result};
 use crate::surface::fit::HdcModel;
 use crate::surface::synth::{SelfAffineSpectrum, SpectrumModel};
+
+/// Checks descriptors: 2 < D < 3, ξ⊥ and ξ∥ finite and > 0, and a finite topothesy (as
+/// [`SelfAffineSpectrum::new`] checks its level, without building the spectrum).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] naming the first value outside its domain.
+pub fn check(d: f64, xi_perp: f64, xi_par: f64) -> Result<()> {
+    check_fractal_dimension("D", d)?;
+    check_positive("xi_perp", xi_perp)?;
+    check_positive("xi_par", xi_par)?;
+    let k = topothesy(d, xi_perp, xi_par);
+    if !(k.is_finite() && k > 0.0) {
+        return Err(Error::parameter(
+            "xi_perp, xi_par",
+            format!("({xi_perp:e}, {xi_par:e})"),
+            "lengths whose spectrum level and corner are finite",
+        ));
+    }
+    Ok(())
+}
 
 /// Topothesy k = (3 − D) ξ⊥² ξ∥ (m³): the plateau of Eq. 9's PSD below f_min = 1/ξ∥.
 #[inline]
@@ -55,11 +75,14 @@ fn check_non_negative(name: &'static str, v: &[f64]) -> Result<()> {
 /// # Errors
 /// A descriptor outside its domain (2 < D < 3, lengths finite and > 0); a negative lag.
 pub fn hdc(d: f64, xi_perp: f64, xi_par: f64, model: HdcModel, lag: &[f64]) -> Result<Vec<f64>> {
-    let spec = SelfAffineSpectrum::new(d, xi_perp, xi_par, SpectrumModel::Eq9)?;
+    check(d, xi_perp, xi_par)?;
     check_non_negative("lag", lag)?;
     Ok(match model {
         HdcModel::Eq8 => lag.iter().map(|&l| eq8_hdc(d, xi_perp, xi_par, l)).collect(),
-        HdcModel::Eq9 => lag.iter().map(|&l| spec.hdc(l)).collect(),
+        HdcModel::Eq9 => {
+            let spec = SelfAffineSpectrum::new(d, xi_perp, xi_par, SpectrumModel::Eq9)?;
+            lag.iter().map(|&l| spec.hdc(l)).collect()
+        }
     })
 }
 
@@ -68,7 +91,7 @@ pub fn hdc(d: f64, xi_perp: f64, xi_par: f64, model: HdcModel, lag: &[f64]) -> R
 /// # Errors
 /// A descriptor outside its domain; a negative frequency.
 pub fn psd(d: f64, xi_perp: f64, xi_par: f64, f: &[f64]) -> Result<Vec<f64>> {
-    SelfAffineSpectrum::new(d, xi_perp, xi_par, SpectrumModel::Eq9)?;
+    check(d, xi_perp, xi_par)?;
     check_non_negative("f", f)?;
     Ok(f.iter().map(|&x| eq9_psd(d, xi_perp, xi_par, x)).collect())
 }

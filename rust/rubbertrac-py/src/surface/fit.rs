@@ -111,7 +111,7 @@ pub struct DescriptorValues {
 /// σ, k and f_min of the descriptors under `model` ("eq8" | "eq9").
 #[pyfunction]
 fn descriptor_values(d: f64, xi_perp: f64, xi_par: f64, model: &str) -> PyResult<DescriptorValues> {
-    SelfAffineSpectrum::new(d, xi_perp, xi_par, SpectrumModel::Eq9).map_err(to_py)?;
+    descriptors::check(d, xi_perp, xi_par).map_err(to_py)?;
     Ok(DescriptorValues {
         sigma: descriptors::sigma(d, xi_perp, hdc_model(model)?),
         topothesy: descriptors::topothesy(d, xi_perp, xi_par),

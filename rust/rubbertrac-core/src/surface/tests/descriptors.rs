@@ -16,5 +16,6 @@ fn eq8_and_eq9_meet_their_plateaus_and_limits() {
     assert!((far / (2.0 * sigma(d, xp, HdcModel::Eq9).powi(2)) - 1.0).abs() < 1e-3, "{far}");
     assert!((sigma(d, xp, HdcModel::Eq8) * std::f64::consts::SQRT_2 / xp - 1.0).abs() < 1e-15);
     assert!(hdc(3.0, xp, xl, HdcModel::Eq8, &[1e-3]).is_err());
+    assert!(check(d, 1e200, 1e200).is_err() && psd(d, 1e300, xl, &[1.0]).is_err());
     assert!(eq8_hdc(d, xp, xl, f64::NAN).is_nan() && eq9_psd(d, xp, xl, f64::NAN).is_nan());
 }
