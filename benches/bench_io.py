@@ -6,8 +6,9 @@
 * ``rt.load_scan`` of a two-column CSV (``Distance (mm),Depth (mm)``, 0.1 % of the depths
   ``NaN``; unit, x grid and dropouts found by reading the file) beside ``numpy.loadtxt`` of the
   same file (which only parses the numbers: no header detection, no uniformity check);
-* the core's PNG decoder (``png`` crate; the x3p mask path) on a Paeth-filtered RGB image
-  beside Pillow's, when Pillow is installed.
+* the x3p mask path's PNG decoder (the core's ``png`` crate; a Python decoder before issue 10,
+  so the script also runs in that build) on a Paeth-filtered RGB image beside Pillow's, when
+  Pillow is installed.
 
 Prints the best of ``--repeat`` times and the ratios, with the machine's load average.
 """
@@ -25,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import rubbertrac_rs as rt
 from _timing import best
-from rubbertrac_rs import _core
+from rubbertrac_rs.io import _decode_png  # the x3p mask path (before issue 10: Python)
 
 
 def _csv(path: Path, n: int) -> None:
@@ -92,7 +93,7 @@ def main() -> None:
             f"numpy.loadtxt {t_np:.3f} s, ratio {t_np / t_ours:.2f}x; max |dz| {diff:.1e} m"
         )
     data = _png(side)
-    t_core, img = best(lambda: _core.decode_png(data), args.repeat)
+    t_core, img = best(lambda: _decode_png(data), args.repeat)
     line = f"PNG mask {side}x{side} RGB, Paeth rows: ours {t_core * 1e3:.1f} ms"
     try:
         from PIL import Image
