@@ -2310,9 +2310,32 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "decode_png-not-png": lambda: _core.decode_png(b"GIF89a"),
     "decode_png-huge": lambda: _core.decode_png(_png_header_only(2**31 - 1, 2**31 - 1)),
     "decode_png-no-data": lambda: _core.decode_png(_png_header_only(3, 2)),
+    "read_text-binary": lambda: _core.read_text(b"\x00\x01", _text_options()),
+    "read_text-columns-flag": lambda: _core.read_text(b"1\n2\n", _text_options(columns=True)),
+    "read_text-options-none": lambda: _core.read_text(b"1\n2\n", None),
+    "length_unit-not-a-string": lambda: _core.length_unit(1.0),
+    "to_metres-not-an-array": lambda: _core.to_metres("mm", 1e-3),
+    "dma_table-data-and-rows": lambda: _core.dma_table(_core.DmaSpec(), data=b"", rows=[]),
+    "dma_table-delimiter-two-characters": lambda: _core.dma_table(
+        _core.DmaSpec(), data=b"f,E',E''\n", delimiter=";;"
+    ),
+    "dma_table-role-unknown": lambda: _core.dma_table(_core.DmaSpec({"speed": 0}), rows=[]),
+    "shiftlist-not-rows": lambda: _core.shiftlist(1.0),
+    "shift_table-empty": lambda: _core.shift_table(b""),
     "minimize_scalar-nan-bracket": lambda: _core.minimize_scalar(abs, NAN, 1.0, 1e-8),
     "minimize_scalar-zero-xtol": lambda: _core.minimize_scalar(abs, -1.0, 1.0, 0.0),
 }
+
+
+def _text_options(**changes: Any) -> Any:
+    """The checked options of load_scan with its defaults, for calling _core.read_text."""
+    from rubbertrac_rs.io._scan import Options
+
+    fields: dict[str, Any] = dict(
+        dx=None, dy=None, length_unit=None, unit_factor=None, columns=None, delimiter=None,
+        skip_rows=0, nan_tokens=frozenset(), dropout_values=(), flip_z=False, mask="auto",
+    )  # fmt: skip
+    return Options(**(fields | changes))
 
 
 @pytest.mark.parametrize("name", sorted(CORE_SCALAR_CASES))
@@ -2356,7 +2379,7 @@ def test_every_core_function_is_called_with_bad_input() -> None:
         n.split("-")[0] for n in CORE_SCALAR_CASES
     }
     # no arguments, nothing to refuse
-    argless = {"get_num_threads", "named_readings", "flash_defaults", "limits"}
+    argless = {"get_num_threads", "named_readings", "flash_defaults", "limits", "reader_constants"}
     assert functions - argless <= covered, sorted(functions - covered)
 
 

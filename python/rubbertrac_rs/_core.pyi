@@ -1,6 +1,6 @@
 """Type stub of the compiled module ``rubbertrac_rs._core`` (hand-written; checked in tests)."""
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, Literal
 
 import numpy as np
@@ -633,3 +633,59 @@ def slip_shares(
 # io: the image of `data` as a (height, width, channels) uint8 array (rubbertrac_core::io);
 # InvalidDataError whose message is the reason for a corrupt or oversized PNG
 def decode_png(data: bytes) -> NDArray[np.uint8]: ...
+
+# io: the readers of text (rubbertrac_core::io::{text, dma, units, tokens}); a refusal of the
+# file's content is InvalidDataError whose message is the reason alone
+def length_unit(name: str) -> float | None: ...
+def to_metres(values: NDArray[np.float64], factor: float) -> NDArray[np.float64]: ...
+def reader_constants() -> dict[str, Any]: ...
+
+class TextProfile:
+    @property
+    def z(self) -> NDArray[np.float64]: ...
+    @property
+    def dx(self) -> float: ...
+    @property
+    def metadata(self) -> dict[str, Any]: ...
+
+# options: load_scan's checked Options (attributes skip_rows, delimiter, nan_tokens,
+# length_unit, unit_factor, columns, dropout_values, dx)
+def read_text(data: bytes, options: Any) -> TextProfile: ...
+
+class DmaSpec:
+    def __init__(
+        self,
+        columns: Mapping[str, str | int] | None = None,
+        units: Mapping[str, str] | None = None,
+        modulus: str | None = None,
+    ) -> None: ...
+
+class DmaTable:
+    @property
+    def frequency(self) -> NDArray[np.float64]: ...
+    @property
+    def storage(self) -> NDArray[np.float64]: ...
+    @property
+    def loss(self) -> NDArray[np.float64]: ...
+    @property
+    def temperature(self) -> NDArray[np.float64] | None: ...
+    @property
+    def isotherm(self) -> NDArray[np.int64] | None: ...
+    @property
+    def strain_amplitude(self) -> NDArray[np.float64] | None: ...
+    @property
+    def modulus(self) -> str: ...
+    @property
+    def columns(self) -> dict[str, str]: ...
+
+def dma_table(
+    spec: DmaSpec,
+    *,
+    data: bytes | None = None,
+    delimiter: str | None = None,
+    rows: Sequence[Sequence[Any]] | None = None,
+) -> DmaTable: ...
+def shiftlist(rows: Sequence[Sequence[Any]]) -> dict[str, Any]: ...
+def shift_table(
+    data: bytes, delimiter: str | None = None
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...

@@ -29,7 +29,7 @@ not format problems, and callers already know how to handle them.
 
 from __future__ import annotations
 
-from rubbertrac_rs._tokens import NAN_TOKENS as NAN_TOKENS
+from rubbertrac_rs import _core
 from rubbertrac_rs.io._load import load_scan, save_scan
 from rubbertrac_rs.io._scan import Scan, ScanFormatError
 from rubbertrac_rs.io._text import X_UNIFORM_RTOL as X_UNIFORM_RTOL
@@ -38,6 +38,11 @@ from rubbertrac_rs.io._units import LENGTH_UNITS as LENGTH_UNITS
 from rubbertrac_rs.io._x3p_mask import X3PTOOLS_DEFAULT_BACKGROUND as X3PTOOLS_DEFAULT_BACKGROUND
 from rubbertrac_rs.io._x3p_mask import _decode_png as _decode_png
 from rubbertrac_rs.io._x3p_mask import _PNGError as _PNGError
+
+#: Tokens read as a dropout (NaN) in text, compared case-insensitively after stripping blanks
+#: (the core's list: ``NaN`` as CAPTIF writes it, and what spreadsheets, loggers and
+#: profilometer software write for a missing value).
+NAN_TOKENS: frozenset[str] = frozenset(_core.reader_constants()["nan_tokens"])
 
 # The constants are public (documented, used by tests) but, as before, not in __all__.
 __all__ = ["Scan", "ScanFormatError", "load_scan", "save_scan"]

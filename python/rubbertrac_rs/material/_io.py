@@ -20,10 +20,8 @@ Everything is converted to SI on reading: frequencies to Hz, moduli to Pa, tempe
 
 from __future__ import annotations
 
-import csv
-import io
-import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -31,8 +29,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
-from rubbertrac_rs._tokens import NAN_TOKENS, BadToken, classify, decode, to_floats
 from rubbertrac_rs._validation import CORE_LIMITS
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.material._shift import ShiftTable
@@ -43,66 +41,6 @@ __all__ = ["DmaData", "DmaFormatError", "load_dma", "load_shift_factors"]
 class DmaFormatError(InvalidDataError):
     """A DMA file that cannot be read as asked: the message names the file, the column and
     the problem. A subclass of :class:`InvalidDataError` (hence of ``ValueError``)."""
-
-
-#: Roles a column can play, and the header names (lower case, without spaces, primes as ')
-#: recognised for each. The first letter of a modulus name (E or G) gives its kind.
-_ROLE_NAMES: dict[str, tuple[str, ...]] = {
-    "frequency": ("f", "freq", "frequency", "omega", "w", "ω", "angularfrequency"),
-    "storage": (
-        "e_stor",
-        "estor",
-        "e'",
-        "e_storage",
-        "storage",
-        "g_stor",
-        "gstor",
-        "g'",
-        "g_storage",
-        "e1",
-        "g1",
-    ),
-    "loss": ("e_loss", "eloss", "e''", 'e"', "loss", "g_loss", "gloss", "g''", 'g"', "e2", "g2"),
-    "temperature": ("t", "temp", "temperature"),
-    "isotherm": ("set", "isotherm", "segment"),
-    "strain_amplitude": ("straindyn", "strain_dyn", "strainamplitude", "strain_amplitude"),
-}
-_REQUIRED = ("frequency", "storage", "loss")
-
-#: Unit names (lower case, no spaces) → (quantity, factor to SI, offset), SI = factor·x + offset.
-_UNITS: dict[str, tuple[str, float, float]] = {
-    "hz": ("frequency", 1.0, 0.0),
-    "1/s": ("frequency", 1.0, 0.0),
-    "khz": ("frequency", 1e3, 0.0),
-    "rad/s": ("angular", 1.0, 0.0),
-    "pa": ("modulus", 1.0, 0.0),
-    "kpa": ("modulus", 1e3, 0.0),
-    "mpa": ("modulus", 1e6, 0.0),
-    "gpa": ("modulus", 1e9, 0.0),
-    "n/mm2": ("modulus", 1e6, 0.0),
-    "n/mm^2": ("modulus", 1e6, 0.0),
-    "c": ("temperature", 1.0, 0.0),
-    "°c": ("temperature", 1.0, 0.0),
-    "degc": ("temperature", 1.0, 0.0),
-    "k": ("temperature", 1.0, -CORE_LIMITS["zero_celsius_kelvin"]),
-    "%": ("fraction", 1e-2, 0.0),
-    "-": ("dimensionless", 1.0, 0.0),
-    "": ("dimensionless", 1.0, 0.0),
-}
-_ROLE_QUANTITY = {
-    "frequency": ("frequency", "angular"),
-    "storage": ("modulus",),
-    "loss": ("modulus",),
-    "temperature": ("temperature",),
-    "isotherm": ("dimensionless",),
-    "strain_amplitude": ("fraction", "dimensionless"),
-}
-
-
-def _norm(name: str) -> str:
-    s = str(name).strip().lower().replace("′", "'").replace("″", "''").replace("’", "'")
-    s = re.sub(r"\s+", "", s)
-    return s.replace("stat.", "stat").replace("dyn.", "dyn")
 
 
 @dataclass(frozen=True, eq=False)
@@ -221,7 +159,7 @@ class DmaData:
 
 
 #: Frequencies closer than this (relative) are one frequency (the core's duplicate test).
-_DUPLICATE_RTOL = 1e-9
+_DUPLICATE_RTOL = CORE_LIMITS["frequency_duplicate_rtol"]
 
 
 def merge_duplicate_frequencies(
@@ -248,73 +186,13 @@ def merge_duplicate_frequencies(
     return f[new], gmean(storage), gmean(loss)
 
 
-def _unit_of(path: Path | None, role: str, column: str, unit: str) -> tuple[str, float, float]:
-    u = _norm(unit).strip("[]()")
-    if u not in _UNITS:
-        raise DmaFormatError(
-            f"{path}: column {column!r} ({role}): unknown unit {unit!r}; known: "
-            + ", ".join(sorted(k for k in _UNITS if k))
-        )
-    q = _UNITS[u]
-    if q[0] not in _ROLE_QUANTITY[role]:
-        raise DmaFormatError(
-            f"{path}: column {column!r} ({role}): unit {unit!r} is a {q[0]} unit, not one of {role}"
-        )
-    return q
-
-
-def _is_number(s: Any) -> bool:
-    """A number (a comma read as a decimal mark), as a header row is told from a data row."""
-    return isinstance(s, int | float) or classify(str(s).strip(), frozenset(), True) is True
-
-
-def _to_float(path: Path | None, column: str, values: Sequence[Any], decimal_comma: bool) -> Any:
-    """The cells of a column as float64: numbers as they are, text by the shared tokenizer
-    (a dropout token of :data:`~rubbertrac_rs._tokens.NAN_TOKENS` is NaN, refused later by
-    :func:`_check_column` with its row)."""
-    tokens = [repr(float(v)) if isinstance(v, int | float) else str(v).strip() for v in values]
+@contextmanager
+def _reading(path: Path) -> Iterator[None]:
+    """The core's refusal of a file's content as a :class:`DmaFormatError` naming the file."""
     try:
-        return to_floats(tokens, NAN_TOKENS, decimal_comma)[0]
-    except BadToken as e:
-        raise DmaFormatError(
-            f"{path}: column {column!r}, data row {e.index + 1}: {values[e.index]!r} is not a "
-            "number"
-        ) from None
-
-
-def _check_column(path: Path, role: str, column: str, v: NDArray[np.float64]) -> None:
-    """Refuses, naming the file, the column and the data row, a cell that is empty, not
-    finite, or outside its role's domain (frequencies and moduli > 0, amplitudes >= 0)."""
-    bad = ~np.isfinite(v)
-    what = "empty or not finite"
-    if not bad.any() and role in ("frequency", "storage", "loss"):
-        bad, what = v <= 0, "not > 0"
-    if not bad.any() and role == "strain_amplitude":
-        bad, what = v < 0, "negative"
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise DmaFormatError(
-            f"{path}: column {column!r} ({role}), data row {i + 1}: value {float(v[i])!r} is {what}"
-        )
-
-
-def _read_text(path: Path, delimiter: str | None) -> tuple[list[list[str]], bool]:
-    text = decode(path.read_bytes())
-    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
-    if not lines:
-        raise DmaFormatError(f"{path}: no data (empty file)")
-    if delimiter is None:
-        # ';' or tab on every line first (neither is a decimal separator), then ','.
-        head = lines[:5]
-        delimiter = next((d for d in (";", "\t", ",") if all(d in ln for ln in head)), None)
-    if delimiter is None:
-        rows = [ln.split() for ln in lines]
-    else:
-        rows = [list(r) for r in csv.reader(io.StringIO("\n".join(lines)), delimiter=delimiter)]
-    decimal_comma = delimiter in (";", "\t") and any(
-        re.fullmatch(r"\s*-?\d+,\d+([eE][-+]?\d+)?\s*", c) for r in rows[:50] for c in r
-    )
-    return [[c.strip() for c in r] for r in rows], decimal_comma
+        yield
+    except InvalidDataError as e:
+        raise DmaFormatError(f"{path}: {e}") from None
 
 
 def _read_xls(path: Path, sheet: str | None) -> tuple[list[list[Any]], dict[str, Any]]:
@@ -337,43 +215,11 @@ def _read_xls(path: Path, sheet: str | None) -> tuple[list[list[Any]], dict[str,
     rows = [[sh.cell_value(r, c) for c in range(sh.ncols)] for r in range(sh.nrows)]
     meta: dict[str, Any] = {}
     if "Shiftlist" in names:
-        meta.update(_shiftlist(path, book.sheet_by_name("Shiftlist")))
+        sl = book.sheet_by_name("Shiftlist")
+        meta = _core.shiftlist(
+            [[sl.cell_value(r, c) for c in range(sl.ncols)] for r in range(sl.nrows)]
+        )
     return rows, meta
-
-
-def _shiftlist(path: Path, sh: Any) -> dict[str, Any]:
-    """Reference temperature, WLF constants and (T, log10 a_T) of an EPLEXOR Shiftlist."""
-    meta: dict[str, Any] = {}
-    temps, shifts = [], []
-    for r in range(sh.nrows):
-        row = [sh.cell_value(r, c) for c in range(sh.ncols)]
-        head = str(row[0]).strip().lower()
-        if head.startswith("ref"):
-            m = re.search(r"(-?\d+(?:\.\d+)?)\s*°?\s*([CK])?", str(row[1]))
-            if m:
-                t = float(m.group(1)) - (
-                    CORE_LIMITS["zero_celsius_kelvin"] if m.group(2) == "K" else 0.0
-                )
-                meta["t_ref_nominal"] = t
-        elif head == "wlf":
-            c = [re.search(r":\s*(-?\d+(?:\.\d+)?)", str(v)) for v in row[1:3]]
-            if all(c):
-                meta["wlf_constants"] = (float(c[0].group(1)), float(c[1].group(1)))  # type: ignore[union-attr]
-        elif _is_number(row[0]) and len(row) > 1 and _is_number(row[1]) and row[1] != "":
-            temps.append(float(row[0]))
-            shifts.append(float(row[1]))
-    if temps:
-        ta, sa = np.array(temps), np.array(shifts)
-        o = np.argsort(ta)
-        meta["shift_table"] = (ta[o], sa[o])
-        # The reference is the isotherm whose shift is 0: its measured temperature (24.97 °C
-        # for a nominal 25.0 °C), so that a_T(T_ref) = 1 holds exactly for the table.
-        zero = np.flatnonzero(sa == 0.0)
-        if zero.size == 1:
-            meta["t_ref"] = float(ta[zero[0]])
-    if "t_ref" not in meta and "t_ref_nominal" in meta:
-        meta["t_ref"] = meta["t_ref_nominal"]
-    return meta
 
 
 def load_dma(
@@ -434,142 +280,33 @@ def load_dma(
     >>> curve = d.master_curve(t_ref=-5.0)
     """
     p = Path(path)
-    if modulus is not None and modulus not in ("tensile", "shear"):
-        raise InvalidParameterError(f'modulus must be "tensile" or "shear", got {modulus!r}')
-    for arg, mapping in (("columns", columns), ("units", units)):
-        for role in mapping or {}:
-            if role not in _ROLE_NAMES:
-                raise InvalidParameterError(
-                    f"{arg}: unknown role {role!r}; expected some of {', '.join(_ROLE_NAMES)}"
-                )
+    spec = _core.DmaSpec(columns, units, modulus)
     if not p.is_file():
         raise DmaFormatError(f"{p}: no such file")
     meta: dict[str, Any] = {}
-    if p.suffix.lower() in (".xls", ".xlsx"):
-        if p.suffix.lower() == ".xlsx":
-            raise DmaFormatError(f"{p}: .xlsx is not read; export as .csv or .xls")
-        rows, meta = _read_xls(p, sheet)
-        decimal_comma = False
-    else:
-        rows, decimal_comma = _read_text(p, delimiter)
-    rows = [r for r in rows if any(str(c).strip() != "" for c in r)]
-    if not rows:
-        raise DmaFormatError(f"{p}: no data")
-
-    cols = dict(columns or {})
-    headerless = (
-        bool(cols)
-        and all(isinstance(v, int) for v in cols.values())
-        and all(_is_number(c) for c in rows[0] if str(c).strip() != "")
-    )
-    if headerless:
-        header: list[str] = [f"column {i}" for i in range(len(rows[0]))]
-        unit_row: list[str] | None = None
-        data = rows
-    else:
-        header = [str(c).strip() for c in rows[0]]
-        second = rows[1] if len(rows) > 1 else []
-        unit_row = (
-            [str(c).strip() for c in second]
-            if second and not all(_is_number(c) for c in second if str(c).strip() != "")
-            else None
-        )
-        data = rows[2:] if unit_row is not None else rows[1:]
-    if not data:
-        raise DmaFormatError(f"{p}: a header but no data rows")
-
-    normed = [_norm(h) for h in header]
-    index: dict[str, int] = {}
-    for role, names in _ROLE_NAMES.items():
-        if role in cols:
-            c = cols[role]
-            if isinstance(c, int):
-                if not 0 <= c < len(header):
-                    raise DmaFormatError(
-                        f"{p}: columns[{role!r}] = {c} is outside the {len(header)} columns"
-                    )
-                index[role] = c
-            else:
-                hits = [i for i, h in enumerate(header) if h == c or _norm(h) == _norm(c)]
-                if not hits:
-                    raise DmaFormatError(f"{p}: no column {c!r} ({role}); the columns are {header}")
-                index[role] = hits[0]
-            continue
-        hits = [i for i, h in enumerate(normed) if h in names]
-        if len(hits) > 1:
-            raise DmaFormatError(
-                f"{p}: columns {[header[i] for i in hits]} could each be the {role}; pass "
-                f"columns={{{role!r}: ...}}"
-            )
-        if hits:
-            index[role] = hits[0]
-    for role in _REQUIRED:
-        if role not in index:
-            raise DmaFormatError(
-                f"{p}: no {role} column among {header}; pass columns={{{role!r}: ...}}"
-            )
-
-    width = max(index.values()) + 1
-    short = [i for i, r in enumerate(data) if len(r) < width]
-    if short:
-        raise DmaFormatError(
-            f"{p}: data row {short[0] + 1} has {len(data[short[0]])} fields, fewer than the "
-            f"{width} the columns need"
-        )
-    values: dict[str, NDArray[np.float64]] = {}
-    for role, i in index.items():
-        name = header[i]
-        unit = (units or {}).get(role)
-        if unit is None and unit_row is not None and i < len(unit_row):
-            unit = unit_row[i]
-        if unit is None or (unit == "" and role in ("frequency", "storage", "loss", "temperature")):
-            raise DmaFormatError(
-                f"{p}: column {name!r} ({role}) has no unit; pass units={{{role!r}: ...}}"
-            )
-        kind, factor, offset = _unit_of(p, role, name, unit)
-        raw = _to_float(p, name, [r[i] for r in data], decimal_comma)
-        _check_column(p, role, name, raw)
-        v = raw * factor + offset
-        if kind == "angular":
-            v = v / (2.0 * np.pi)
-        values[role] = v
-
-    kind_of = modulus
-    if kind_of is None:
-        first = {_norm(header[index[r]])[:1] for r in ("storage", "loss")}
-        if first == {"e"}:
-            kind_of = "tensile"
-        elif first == {"g"}:
-            kind_of = "shear"
+    with _reading(p):
+        if p.suffix.lower() in (".xls", ".xlsx"):
+            if p.suffix.lower() == ".xlsx":
+                raise DmaFormatError(f"{p}: .xlsx is not read; export as .csv or .xls")
+            rows, meta = _read_xls(p, sheet)
+            t = _core.dma_table(spec, rows=rows)
         else:
-            raise DmaFormatError(
-                f"{p}: columns {header[index['storage']]!r}, {header[index['loss']]!r} do not "
-                'tell tensile (E) from shear (G); pass modulus="tensile" or "shear"'
-            )
-    iso = values.get("isotherm")
-    if iso is not None:
-        if not np.all(np.isfinite(iso)) or np.any(iso != np.round(iso)):
-            raise DmaFormatError(
-                f"{p}: column {header[index['isotherm']]!r} (isotherm) must hold whole numbers"
-            )
-    shift_table = None
-    if "shift_table" in meta:
-        t, s = meta["shift_table"]
-        shift_table = ShiftTable(t, s)
+            t = _core.dma_table(spec, data=p.read_bytes(), delimiter=delimiter)
+    shifts = meta.get("shifts")
     return DmaData(
-        frequency=values["frequency"],
-        storage=values["storage"],
-        loss=values["loss"],
-        temperature=values.get("temperature"),
-        isotherm=None if iso is None else iso.astype(np.int64),
-        strain_amplitude=values.get("strain_amplitude"),
-        modulus=kind_of,
+        frequency=t.frequency,
+        storage=t.storage,
+        loss=t.loss,
+        temperature=t.temperature,
+        isotherm=t.isotherm,
+        strain_amplitude=t.strain_amplitude,
+        modulus=t.modulus,
         path=p,
         t_ref=meta.get("t_ref"),
         t_ref_nominal=meta.get("t_ref_nominal"),
-        shift_factors=shift_table,
+        shift_factors=None if shifts is None else ShiftTable(*shifts),
         wlf_constants=meta.get("wlf_constants"),
-        columns={role: header[i] for role, i in index.items()},
+        columns=t.columns,
     )
 
 
@@ -588,22 +325,6 @@ def load_shift_factors(path: str | Path, *, delimiter: str | None = None) -> Shi
     p = Path(path)
     if not p.is_file():
         raise DmaFormatError(f"{p}: no such file")
-    rows, decimal_comma = _read_text(p, delimiter)
-    header = [_norm(c) for c in rows[0]]
-    try:
-        it = next(i for i, h in enumerate(header) if h in ("t", "temp", "temperature"))
-        il = next(i for i, h in enumerate(header) if h in ("log_at", "logat", "log10at", "shift"))
-    except StopIteration:
-        raise DmaFormatError(f"{p}: expected columns T and log_aT, found {rows[0]}") from None
-    unit_row = rows[1] if len(rows) > 1 and not _is_number(rows[1][it]) else None
-    data = rows[2:] if unit_row is not None else rows[1:]
-    offset = 0.0
-    if unit_row is not None:
-        offset = _unit_of(p, "temperature", rows[0][it], unit_row[it])[2]
-    t = _to_float(p, rows[0][it], [r[it] for r in data], decimal_comma)
-    la = _to_float(p, rows[0][il], [r[il] for r in data], decimal_comma)
-    _check_column(p, "temperature", rows[0][it], t)
-    _check_column(p, "shift factor", rows[0][il], la)
-    t = t + offset
-    o = np.argsort(t)
-    return ShiftTable(t[o], la[o])
+    with _reading(p):
+        t, log_at = _core.shift_table(p.read_bytes(), delimiter)
+    return ShiftTable(t, log_at)

@@ -344,5 +344,5 @@ fn crc32(bytes: &[u8]) -> u32 {
 }
 
 #[cfg(test)]
-#[path = "tests/io.rs"]
+#[path = "tests/png.rs"]
 mod tests;

@@ -1,4 +1,4 @@
-//! Unit tests of `crate::io`: images written by the `png` crate's encoder, decoded back.
+//! Unit tests of `crate::io::png`: images written by the `png` crate's encoder, decoded back.
 
 use super::*;
 

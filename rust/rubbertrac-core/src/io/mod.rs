@@ -1,0 +1,19 @@
+//! Reading what instruments write: delimited text of road profiles and of DMA measurements,
+//! and the PNG mask images of x3p scans.
+//!
+//! - [`tokens`]: the tokenizer both text readers share — how bytes become text, which tokens are
+//!   a dropout, what is a number (Python's `float` grammar, a decimal comma where the reader
+//!   found one), Python's line and blank rules, and the messages' quoting.
+//! - [`text`]: a road profile from delimited text (the header, the delimiter and decimal mark,
+//!   the data block, the x and z columns, their units, the spacing from a uniform x column).
+//! - [`dma`]: the rows, columns and units of a DMA table.
+//! - [`units`]: the length units of scans.
+//! - [`decode_png`]: PNG images to 8-bit samples.
+
+pub mod dma;
+mod png;
+pub mod text;
+pub mod tokens;
+pub mod units;
+
+pub use png::{decode_png, DecodedImage, MAX_PNG_PIXELS};
