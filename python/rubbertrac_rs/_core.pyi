@@ -1,6 +1,6 @@
 """Type stub of the compiled module ``rubbertrac_rs._core`` (hand-written; checked in tests)."""
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from typing import Any, Literal
 
 import numpy as np
@@ -689,3 +689,18 @@ def shiftlist(rows: Sequence[Sequence[Any]]) -> dict[str, Any]: ...
 def shift_table(
     data: bytes, delimiter: str | None = None
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+
+class X3pGrid:
+    @property
+    def z(self) -> NDArray[np.float64]: ...
+    @property
+    def dx(self) -> float: ...
+    @property
+    def dy(self) -> float | None: ...
+    @property
+    def metadata(self) -> dict[str, Any]: ...
+    @property
+    def warnings(self) -> list[str]: ...
+
+# mask: load_scan's checked mask= ("auto", "background", "ignore" or a collection of str)
+def read_x3p(data: bytes, mask: str | Collection[str], dropout_values: list[float]) -> X3pGrid: ...

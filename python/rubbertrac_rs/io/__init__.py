@@ -12,7 +12,7 @@ reader module each, listed in :mod:`._registry`:
   units found by reading the file. The CAPTIF stationary-laser-profilometer files (header
   block ending in ``*****DATA*****``, columns point no., distance, depth) are one case of it.
 - ISO 25178-72 ``.x3p`` (:mod:`._x3p`; ISO 5436-2 XML in a zip): gridded surfaces and
-  profiles, with the validity bitmap and an x3ptools mask image (:mod:`._x3p_mask`).
+  profiles, with the validity bitmap and an x3ptools mask image.
 - gzip-compressed versions of the above (``.csv.gz``, ...).
 
 Conventions: a profile is a 1-D array of heights at uniform spacing ``dx`` along the sliding
@@ -35,9 +35,9 @@ from rubbertrac_rs.io._scan import Scan, ScanFormatError
 from rubbertrac_rs.io._text import X_UNIFORM_RTOL as X_UNIFORM_RTOL
 from rubbertrac_rs.io._units import ASSUMED_METRES_WARN_STD as ASSUMED_METRES_WARN_STD
 from rubbertrac_rs.io._units import LENGTH_UNITS as LENGTH_UNITS
-from rubbertrac_rs.io._x3p_mask import X3PTOOLS_DEFAULT_BACKGROUND as X3PTOOLS_DEFAULT_BACKGROUND
-from rubbertrac_rs.io._x3p_mask import _decode_png as _decode_png
-from rubbertrac_rs.io._x3p_mask import _PNGError as _PNGError
+from rubbertrac_rs.io._x3p import X3PTOOLS_DEFAULT_BACKGROUND as X3PTOOLS_DEFAULT_BACKGROUND
+from rubbertrac_rs.io._x3p import _decode_png as _decode_png
+from rubbertrac_rs.io._x3p import _PNGError as _PNGError
 
 #: Tokens read as a dropout (NaN) in text, compared case-insensitively after stripping blanks
 #: (the core's list: ``NaN`` as CAPTIF writes it, and what spreadsheets, loggers and

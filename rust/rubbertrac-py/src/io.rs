@@ -5,14 +5,17 @@
 //! reason alone, for the Python reader to prefix with the file (its `ScanFormatError` or
 //! `DmaFormatError`); a bad argument raises `InvalidParameterError` as everywhere.
 
-use numpy::{IntoPyArray, PyArray1, PyArray3, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyMapping, PyString};
+use pyo3::types::{PyBool, PyDict, PyList, PyMapping, PyString};
 use rubbertrac_core::io::dma::{self, ColumnRef, DmaSpec as CoreSpec};
+use rubbertrac_core::io::meta::{Entries, Meta};
 use rubbertrac_core::io::text::{self, Column, Columns, Spacing, TextOptions};
+use rubbertrac_core::io::x3p::{self, Mask, X3pOptions};
 use rubbertrac_core::io::{decode_png as core_decode_png, tokens, units, MAX_PNG_PIXELS};
 use rubbertrac_core::Error;
 
+use crate::arrays::choice;
 use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
 
 /// A reader's refusal as `InvalidDataError(reason)`; anything else as usual.
@@ -67,6 +70,7 @@ fn reader_constants(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("length_units", lengths)?;
     d.set_item("x_uniform_rtol", text::X_UNIFORM_RTOL)?;
     d.set_item("assumed_metres_warn_std", units::ASSUMED_METRES_WARN_STD)?;
+    d.set_item("x3ptools_default_background", x3p::X3PTOOLS_DEFAULT_BACKGROUND)?;
     Ok(d)
 }
 
@@ -116,69 +120,38 @@ pub struct TextProfile {
     metadata: Py<PyDict>,
 }
 
-fn pairs_dict<'py, V: IntoPyObject<'py> + Clone>(
-    py: Python<'py>,
-    pairs: &[(String, V)],
-) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    for (k, v) in pairs {
-        d.set_item(k, v.clone())?;
-    }
-    Ok(d)
+/// A reader's metadata tree as Python objects (dicts in order, images as uint8 arrays).
+fn meta_to_py<'py>(py: Python<'py>, m: &Meta) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match m {
+        Meta::None => py.None().into_bound(py),
+        Meta::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
+        Meta::Int(i) => i.into_pyobject(py)?.into_any(),
+        Meta::Float(v) => v.into_pyobject(py)?.into_any(),
+        Meta::Str(s) => PyString::new(py, s).into_any(),
+        Meta::List(items) => {
+            PyList::new(py, items.iter().map(|i| meta_to_py(py, i)).collect::<PyResult<Vec<_>>>()?)?
+                .into_any()
+        }
+        Meta::Map(entries) => {
+            let d = PyDict::new(py);
+            for (k, v) in entries {
+                d.set_item(k, meta_to_py(py, v)?)?;
+            }
+            d.into_any()
+        }
+        Meta::Image { height, width, channels, samples } => {
+            let a = samples.clone().into_pyarray(py);
+            if *channels == 1 {
+                a.reshape([*height, *width])?.into_any()
+            } else {
+                a.reshape([*height, *width, *channels])?.into_any()
+            }
+        }
+    })
 }
 
-fn profile_metadata<'py>(py: Python<'py>, p: &text::TextProfile) -> PyResult<Bound<'py, PyDict>> {
-    let m = PyDict::new(py);
-    m.set_item("format", "text")?;
-    m.set_item("header", pairs_dict(py, &p.header)?)?;
-    if !p.header_lines.is_empty() {
-        m.set_item("header_lines", p.header_lines.clone())?;
-    }
-    if let Some(d) = p.dialect {
-        m.set_item("dialect", d)?;
-    }
-    m.set_item("delimiter", p.delimiter.as_deref().unwrap_or("whitespace"))?;
-    if p.decimal_comma {
-        m.set_item("decimal", ",")?;
-    }
-    m.set_item("columns", p.columns.clone())?;
-    m.set_item("n_rows", p.n_rows)?;
-    m.set_item("nan_tokens_found", pairs_dict(py, &p.nan_tokens_found)?)?;
-    if let Some(z) = &p.z_column {
-        m.set_item("z_column", z)?;
-        if z.to_lowercase().contains("depth") {
-            let sign = if p.dialect == Some("captif") {
-                "kept as in the file: the 'Depth' column is a height, positive up (CAPTIF's own \
-                 reader, captif-slp, reads it as relative_height_mm; its reference plates read > 30 mm)"
-            } else {
-                "kept as in the file ('depth' column); pass flip_z=True if it grows downward"
-            };
-            m.set_item("z_sign", sign)?;
-        }
-    }
-    let units = PyDict::new(py);
-    units.set_item("z", &p.z_unit)?;
-    match &p.spacing {
-        Spacing::XColumn(fit) => {
-            units.set_item("x", p.x_unit.as_deref())?;
-            if let Some(x) = &p.x_column {
-                m.set_item("x_column", x)?;
-            }
-            if fit.reversed {
-                m.set_item("x_reversed", true)?;
-            }
-            m.set_item("x0", fit.x0)?;
-            m.set_item("x_max_deviation", fit.max_deviation)?;
-        }
-        Spacing::Header(h) => {
-            m.set_item("dx_from_header", &h.key)?;
-            units.set_item("dx", &h.unit)?;
-        }
-        Spacing::Given => {}
-    }
-    m.set_item("units", units)?;
-    m.set_item("z_points", p.z.len())?;
-    Ok(m)
+fn metadata(py: Python<'_>, e: Entries) -> PyResult<Py<PyDict>> {
+    Ok(meta_to_py(py, &Meta::Map(e.0))?.cast_into::<PyDict>()?.unbind())
 }
 
 /// The arguments of `load_scan` that text reads: the attributes of its `Options`.
@@ -212,13 +185,58 @@ fn read_text(py: Python<'_>, data: &[u8], options: &Bound<'_, PyAny>) -> PyResul
         dx_given: o.dx.is_some(),
     };
     let p = py.detach(|| text::read(data, &opts)).map_err(reason_only)?;
-    let metadata = profile_metadata(py, &p)?.unbind();
+    let metadata = metadata(py, text::metadata(&p))?;
     let dx = match &p.spacing {
         Spacing::XColumn(fit) => fit.dx,
         Spacing::Header(h) => h.dx,
         Spacing::Given => o.dx.unwrap_or(f64::NAN),
     };
     Ok(TextProfile { z: p.z.into_pyarray(py).unbind(), dx, metadata })
+}
+
+/// A grid read from an x3p file by `rubbertrac_core::io::x3p::read`.
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct X3pGrid {
+    /// Heights, metres, (SizeY, SizeX); NaN at invalid points.
+    z: Py<PyArray2<f64>>,
+    /// Spacing along x, metres.
+    dx: f64,
+    /// Spacing of the rows, metres; None for one row.
+    dy: Option<f64>,
+    /// What the file said (the `metadata` of the Scan).
+    metadata: Py<PyDict>,
+    /// Warnings to give, without the file's name.
+    warnings: Vec<String>,
+}
+
+/// `mask=` of `load_scan` (checked by it: a mode or a collection of strings).
+fn mask_mode(mask: &Bound<'_, PyAny>) -> PyResult<Mask> {
+    if let Ok(s) = mask.cast::<PyString>() {
+        return choice("mask", s.as_any(), &[("auto", 0), ("background", 1), ("ignore", 2)]).map(
+            |k| match k {
+                0 => Mask::Auto,
+                1 => Mask::Background,
+                _ => Mask::Ignore,
+            },
+        );
+    }
+    let items: Vec<String> = mask.try_iter()?.map(|m| m?.extract::<String>()).collect::<PyResult<_>>()?;
+    Ok(Mask::Regions(items))
+}
+
+/// A surface or profile from an x3p file (the rules of `load_scan`; see
+/// `rubbertrac_core::io::x3p::read`).
+#[pyfunction]
+fn read_x3p(
+    py: Python<'_>,
+    data: &[u8],
+    mask: &Bound<'_, PyAny>,
+    dropout_values: Vec<f64>,
+) -> PyResult<X3pGrid> {
+    let opts = X3pOptions { mask: mask_mode(mask)?, mask_shown: shown(mask), dropout_values };
+    let g = py.detach(|| x3p::read(data, &opts)).map_err(reason_only)?;
+    let z = g.z.into_pyarray(py).reshape([g.rows, g.cols])?.unbind();
+    Ok(X3pGrid { z, dx: g.dx, dy: g.dy, metadata: metadata(py, g.metadata)?, warnings: g.warnings })
 }
 
 /// The caller's word on a DMA table (`columns=`, `units=`, `modulus=` of `load_dma`), checked.
@@ -413,6 +431,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(to_metres, m)?)?;
     m.add_function(wrap_pyfunction!(reader_constants, m)?)?;
     m.add_function(wrap_pyfunction!(read_text, m)?)?;
+    m.add_function(wrap_pyfunction!(read_x3p, m)?)?;
+    m.add_class::<X3pGrid>()?;
     m.add_function(wrap_pyfunction!(dma_table, m)?)?;
     m.add_function(wrap_pyfunction!(shiftlist, m)?)?;
     m.add_function(wrap_pyfunction!(shift_table, m)?)?;

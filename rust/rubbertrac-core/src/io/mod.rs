@@ -8,12 +8,20 @@
 //!   the data block, the x and z columns, their units, the spacing from a uniform x column).
 //! - [`dma`]: the rows, columns and units of a DMA table.
 //! - [`units`]: the length units of scans.
+//! - [`x3p`]: ISO 25178-72 x3p archives (grid, validity, checksums, mask image).
+//! - [`meta`]: what a reader found besides the heights, as an ordered tree.
 //! - [`decode_png`]: PNG images to 8-bit samples.
 
 pub mod dma;
+pub mod meta;
 mod png;
 pub mod text;
 pub mod tokens;
 pub mod units;
+pub mod x3p;
 
 pub use png::{decode_png, DecodedImage, MAX_PNG_PIXELS};
+
+/// Largest member of a zip archive (an x3p file) a reader extracts: 4 GiB, a grid of 2²⁹
+/// doubles, beyond any scan a profilometer writes.
+pub const MAX_MEMBER_BYTES: u64 = 1 << 32;

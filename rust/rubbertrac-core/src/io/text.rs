@@ -13,6 +13,7 @@ use std::sync::LazyLock;
 
 use regex::Regex;
 
+use super::meta::{Entries, Meta};
 use super::tokens::{self, format_g, head, repr, split_blank, strip, Kind, NanSet};
 use super::units::{self, name_unit, to_metres};
 use crate::error::{Error, Result};
@@ -821,6 +822,72 @@ pub fn read(data: &[u8], opts: &TextOptions) -> Result<TextProfile> {
         z_unit,
         x_unit,
     })
+}
+
+/// What the file said, as the `metadata` of a `Scan` (`format`, `header`, `header_lines`,
+/// `dialect`, `delimiter`, `decimal`, `columns`, `n_rows`, `nan_tokens_found`, `z_column`,
+/// `z_sign`, `x_column`, `x_reversed`, `x0`, `x_max_deviation`, `dx_from_header`, `units`,
+/// `z_points`).
+pub fn metadata(p: &TextProfile) -> Entries {
+    let pairs = |kv: &[(String, String)]| {
+        Meta::Map(kv.iter().map(|(k, v)| (k.clone(), Meta::from(v.as_str()))).collect())
+    };
+    let mut m = Entries::default();
+    m.set("format", "text");
+    m.set("header", pairs(&p.header));
+    if !p.header_lines.is_empty() {
+        m.set("header_lines", p.header_lines.clone());
+    }
+    if let Some(d) = p.dialect {
+        m.set("dialect", d);
+    }
+    m.set("delimiter", p.delimiter.as_deref().unwrap_or("whitespace"));
+    if p.decimal_comma {
+        m.set("decimal", ",");
+    }
+    m.set("columns", p.columns.clone());
+    m.set("n_rows", p.n_rows);
+    m.set(
+        "nan_tokens_found",
+        Meta::Map(p.nan_tokens_found.iter().map(|(t, n)| (t.clone(), Meta::from(*n))).collect()),
+    );
+    if let Some(z) = &p.z_column {
+        m.set("z_column", z.as_str());
+        if z.to_lowercase().contains("depth") {
+            m.set(
+                "z_sign",
+                if p.dialect == Some("captif") {
+                    "kept as in the file: the 'Depth' column is a height, positive up (CAPTIF's own \
+                     reader, captif-slp, reads it as relative_height_mm; its reference plates read > 30 mm)"
+                } else {
+                    "kept as in the file ('depth' column); pass flip_z=True if it grows downward"
+                },
+            );
+        }
+    }
+    let mut units = Entries::default();
+    units.set("z", p.z_unit.as_str());
+    match &p.spacing {
+        Spacing::XColumn(fit) => {
+            units.set("x", p.x_unit.clone());
+            if let Some(x) = &p.x_column {
+                m.set("x_column", x.as_str());
+            }
+            if fit.reversed {
+                m.set("x_reversed", true);
+            }
+            m.set("x0", fit.x0);
+            m.set("x_max_deviation", fit.max_deviation);
+        }
+        Spacing::Header(h) => {
+            m.set("dx_from_header", h.key.as_str());
+            units.set("dx", h.unit.as_str());
+        }
+        Spacing::Given => {}
+    }
+    m.set("units", units);
+    m.set("z_points", p.z.len());
+    m
 }
 
 #[cfg(test)]
