@@ -206,3 +206,24 @@ def test_bad_cells_are_refused_on_reading_with_the_row(
     with pytest.raises(F, match=match) as e:
         rt.load_dma(p)
     assert str(p) in str(e.value)
+
+
+def test_messages_name_the_file_once_and_a_non_ascii_delimiter_reads(tmp_path: Path) -> None:
+    p = write(tmp_path, "a.xlsx", "x")
+    with pytest.raises(F) as e:
+        rt.load_dma(p)
+    assert str(e.value) == f"{p}: .xlsx is not read; export as .csv or .xls"
+    q = write(tmp_path, "mu.txt", "f\u00b5E'\u00b5E''\nHz\u00b5MPa\u00b5MPa\n1\u00b52\u00b53\n")
+    d = rt.load_dma(q, delimiter="\u00b5", units={"frequency": None})
+    np.testing.assert_array_equal(d.storage, [2e6])
+
+
+def test_values_beyond_a_double_in_si_and_huge_isotherm_numbers_are_refused(
+    tmp_path: Path,
+) -> None:
+    p = write(tmp_path, "big.csv", "f,E',E''\nHz,MPa,MPa\n1,2,1e308\n")
+    with pytest.raises(F, match=r"\(loss\), data row 1: value 1e\+308 MPa is beyond"):
+        rt.load_dma(p)
+    p = write(tmp_path, "iso.csv", "f,E',E'',Set\nHz,MPa,MPa,-\n1,2,3,1e20\n")
+    with pytest.raises(F, match="whole numbers"):
+        rt.load_dma(p)

@@ -191,6 +191,8 @@ def _reading(path: Path) -> Iterator[None]:
     """The core's refusal of a file's content as a :class:`DmaFormatError` naming the file."""
     try:
         yield
+    except DmaFormatError:
+        raise
     except InvalidDataError as e:
         raise DmaFormatError(f"{path}: {e}") from None
 

@@ -76,7 +76,7 @@ fn reader_constants(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 
 fn column(sel: &Bound<'_, PyAny>) -> PyResult<Column> {
     if !sel.is_instance_of::<PyBool>() {
-        if let Ok(i) = sel.extract::<i64>() {
+        if let Ok(i) = sel.extract::<i128>() {
             return Ok(Column::Index(i));
         }
         if let Ok(s) = sel.cast::<PyString>() {
@@ -94,7 +94,7 @@ fn columns_spec(columns: &Bound<'_, PyAny>) -> PyResult<Columns> {
             shown(columns)
         ))
     };
-    if columns.is_instance_of::<PyString>() || columns.extract::<i64>().is_ok() {
+    if columns.is_instance_of::<PyString>() || columns.extract::<i128>().is_ok() {
         return Ok(Columns::Z(column(columns)?));
     }
     let items: Vec<Bound<'_, PyAny>> = match columns.try_iter() {
@@ -255,6 +255,9 @@ fn role_items<T>(
     let mut out = Vec::new();
     for item in mapping.items()?.iter() {
         let (k, v): (Bound<'_, PyAny>, Bound<'_, PyAny>) = item.extract()?;
+        if v.is_none() && arg == "units" {
+            continue; // no unit given: the units row's
+        }
         let role = k.extract::<String>().map_err(|_| {
             InvalidParameterError::new_err(format!(
                 "{arg}: a role is a string such as 'storage', got {}",

@@ -166,14 +166,22 @@ static DECIMAL_COMMA: LazyLock<Regex> =
 /// [`Error::InvalidData`] for a file without data; [`Error::InvalidParameter`] for a
 /// `delimiter` that is not one ASCII character.
 pub fn read_rows(data: &[u8], delimiter: Option<&str>) -> Result<(Vec<Vec<String>>, bool)> {
+    let mut text = tokens::decode(data);
     let delim = match delimiter {
-        Some(d) if d.len() == 1 && d.is_ascii() => Some(d.as_bytes()[0]),
-        Some(d) => {
-            return Err(Error::parameter("delimiter", repr(d), "one ASCII character (or None to detect)"))
+        Some(d) if d.len() == 1 => Some(d.as_bytes()[0]),
+        Some(d) if d.chars().count() == 1 => {
+            // the CSV reader splits at a byte: a non-ASCII delimiter becomes a control
+            // character the text does not hold
+            let free = |b: &u8| !text.as_bytes().contains(b) && ![9, 10, 11, 12, 13].contains(b);
+            let b = (1u8..32).rev().find(free).ok_or_else(|| {
+                fail(format!("a delimiter {} in a file that holds every control character", repr(d)))
+            })?;
+            text = text.replace(d, &char::from(b).to_string()).into();
+            Some(b)
         }
+        Some(d) => return Err(Error::parameter("delimiter", repr(d), "one character (or None to detect)")),
         None => None,
     };
-    let text = tokens::decode(data);
     let lines: Vec<&str> = tokens::split_lines(&text)
         .into_iter()
         .filter(|l| !strip(l).is_empty() && !l.trim_start_matches(tokens::is_blank).starts_with('#'))
@@ -470,7 +478,18 @@ pub fn table(rows: &[Vec<String>], decimal_comma: bool, spec: &DmaSpec) -> Resul
         let raw = to_floats(name, &cells, decimal_comma)?;
         check_column(role.name(), name, &raw)?;
         let angular = if q == Quantity::Angular { 2.0 * std::f64::consts::PI } else { 1.0 };
-        values.push((role, raw.iter().map(|&x| (x * factor + offset) / angular).collect()));
+        let si: Vec<f64> = raw.iter().map(|&x| (x * factor + offset) / angular).collect();
+        if let Some(k) = si.iter().position(|v| !v.is_finite()) {
+            return Err(fail(format!(
+                "column {} ({}), data row {}: value {} {} is beyond the range of a double in SI units",
+                repr(name),
+                role.name(),
+                k + 1,
+                float_repr(raw[k]),
+                unit
+            )));
+        }
+        values.push((role, si));
     }
     let column = |role: Role| index.iter().find(|(r, _)| *r == role).map(|&(_, i)| &header[i]);
     let modulus = match spec.modulus {
@@ -493,7 +512,7 @@ pub fn table(rows: &[Vec<String>], decimal_comma: bool, spec: &DmaSpec) -> Resul
     };
     let mut take = |role: Role| values.iter().position(|(r, _)| *r == role).map(|k| values.swap_remove(k).1);
     let isotherm = match take(Role::Isotherm) {
-        Some(v) if v.iter().any(|x| !x.is_finite() || *x != x.round()) => {
+        Some(v) if v.iter().any(|x| *x != x.round() || x.abs() >= 9.2e18) => {
             return Err(fail(format!(
                 "column {} (isotherm) must hold whole numbers",
                 repr(column(Role::Isotherm).expect("found"))
@@ -545,13 +564,15 @@ pub fn shiftlist(rows: &[Vec<String>]) -> ShiftList {
         let head = strip(cell(row, 0)).to_lowercase();
         if head.starts_with("ref") {
             if let Some(c) = REF_TEMPERATURE.captures(cell(row, 1)) {
-                let t: f64 = c[1].parse().unwrap_or(f64::NAN);
-                let kelvin = c.get(2).is_some_and(|m| m.as_str() == "K");
-                out.t_ref_nominal = Some(t - if kelvin { ZERO_CELSIUS_IN_KELVIN } else { 0.0 });
+                if let Some(t) = tokens::parse_float(&c[1]) {
+                    let kelvin = c.get(2).is_some_and(|m| m.as_str() == "K");
+                    out.t_ref_nominal = Some(t - if kelvin { ZERO_CELSIUS_IN_KELVIN } else { 0.0 });
+                }
             }
         } else if head == "wlf" {
-            let c: Vec<Option<f64>> =
-                (1..3).map(|k| WLF_CONSTANT.captures(cell(row, k)).and_then(|c| c[1].parse().ok())).collect();
+            let c: Vec<Option<f64>> = (1..3)
+                .map(|k| WLF_CONSTANT.captures(cell(row, k)).and_then(|c| tokens::parse_float(&c[1])))
+                .collect();
             if let [Some(c1), Some(c2)] = c[..] {
                 out.wlf_constants = Some((c1, c2));
             }

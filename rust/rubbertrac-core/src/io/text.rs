@@ -37,18 +37,24 @@ fn regex(pattern: &str) -> Regex {
     Regex::new(pattern).expect("static pattern")
 }
 
-static DATA_MARKER: LazyLock<Regex> = LazyLock::new(|| regex(r"(?i)^[\W_]*(begin\s+|start\s+)?data[\W_]*$"));
+// Python's \w for text is a letter, a number or `_` ([\p{L}\p{N}_]; Rust's \w has marks but not
+// the numbers ² or ½): the patterns below spell it out, and \b as a boundary against it (the
+// patterns are only tested for a match, so the boundary may consume a character).
+static DATA_MARKER: LazyLock<Regex> =
+    LazyLock::new(|| regex(r"(?i)^[^\p{L}\p{N}]*(begin\s+|start\s+)?data[^\p{L}\p{N}]*$"));
 static ROLE_INDEX: LazyLock<Regex> = LazyLock::new(|| {
     regex(
-        r"(?i)^(#|n|no|nr|num|number|index|idx|i|count|sample|point|pt)$|\b(point|pt|sample|data point)\s*(no|nr|num|number|index|#)\b|\bindex\b",
+        r"(?i)^(#|n|no|nr|num|number|index|idx|i|count|sample|point|pt)$|(?:^|[^\p{L}\p{N}_])(point|pt|sample|data point)\s*(?:(no|nr|num|number|index)(?:$|[^\p{L}\p{N}_])|#[\p{L}\p{N}_])|(?:^|[^\p{L}\p{N}_])index(?:$|[^\p{L}\p{N}_])",
     )
 });
 static ROLE_X: LazyLock<Regex> = LazyLock::new(|| {
-    regex(r"(?i)\b(x|distance|dist|position|pos|length|displacement|location|abscissa|s)\b")
+    regex(
+        r"(?i)(?:^|[^\p{L}\p{N}_])(x|distance|dist|position|pos|length|displacement|location|abscissa|s)(?:$|[^\p{L}\p{N}_])",
+    )
 });
 static ROLE_Z: LazyLock<Regex> = LazyLock::new(|| {
     regex(
-        r"(?i)\b(z|h|height|heights|depth|elevation|profile|texture|level|amplitude|relief|topography|value|ordinate)\b",
+        r"(?i)(?:^|[^\p{L}\p{N}_])(z|h|height|heights|depth|elevation|profile|texture|level|amplitude|relief|topography|value|ordinate)(?:$|[^\p{L}\p{N}_])",
     )
 });
 static SPACING_KEY: LazyLock<Regex> = LazyLock::new(|| {
@@ -58,7 +64,7 @@ static SPACING_KEY: LazyLock<Regex> = LazyLock::new(|| {
 });
 static NUMBER_WITH_UNIT: LazyLock<Regex> =
     LazyLock::new(|| regex(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*(\S*)\s*$"));
-static HAS_LETTER: LazyLock<Regex> = LazyLock::new(|| regex(r"[^\W\d_]"));
+static HAS_LETTER: LazyLock<Regex> = LazyLock::new(|| regex(r"[\p{L}\p{Nl}\p{No}]")); // Python's [^\W\d_]
 static WIDE_GAP: LazyLock<Regex> = LazyLock::new(|| regex(r"\t|\s{2,}"));
 static KEY_VALUE: LazyLock<Regex> = LazyLock::new(|| regex(r"^([^:=]+?)\s*[:=]\s*(.*)$"));
 static ROLE_PUNCTUATION: LazyLock<Regex> = LazyLock::new(|| regex(r"[_\-.:]+"));
@@ -327,7 +333,7 @@ fn role(name: &str) -> Option<Role> {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Column {
     /// Index, negative from the end.
-    Index(i64),
+    Index(i128),
     /// Name, with or without its unit, case-insensitively.
     Name(String),
 }
@@ -349,7 +355,7 @@ fn names_repr(names: &[String]) -> String {
 fn column_index(sel: &Column, names: Option<&[String]>, n: usize) -> Result<usize> {
     match sel {
         Column::Index(i) => {
-            let n_i = i64::try_from(n).unwrap_or(i64::MAX);
+            let n_i = i128::try_from(n).unwrap_or(i128::MAX);
             if !(-n_i..n_i).contains(i) {
                 return Err(fail(format!("columns: index {i} out of range for {n} column(s)")));
             }
@@ -507,7 +513,7 @@ pub fn resolution(tok: &str) -> f64 {
 fn resolution_power(tok: &str) -> i64 {
     let t = strip(tok);
     let (mantissa, exp) = match t.find(['e', 'E']) {
-        Some(k) => (&t[..k], t[k + 1..].parse::<i64>().unwrap_or(0)),
+        Some(k) => (&t[..k], t[k + 1..].replace('_', "").parse::<i64>().unwrap_or(0)),
         None => (t, 0),
     };
     let decimals = mantissa.find(['.', ',']).map_or(0, |p| mantissa[p + 1..].chars().count());
@@ -551,13 +557,9 @@ pub fn uniform_x(x: &[f64], q: &[f64], linenos: &[usize], unit: &str, factor: f6
         return Err(fail("a single row of numbers; a profile needs at least 2 points"));
     }
     let im = (n - 1) as f64 / 2.0;
-    let xm = compensated_sum(x) / n as f64;
-    let (mut sxy, mut sxx) = (0.0, 0.0);
-    for (i, &xi) in x.iter().enumerate() {
-        let d = i as f64 - im;
-        sxy += d * (xi - xm);
-        sxx += d * d;
-    }
+    let xm = compensated_sum(x.iter().copied()) / n as f64;
+    let sxy = compensated_sum(x.iter().enumerate().map(|(i, &xi)| (i as f64 - im) * (xi - xm)));
+    let sxx = compensated_sum((0..n).map(|i| (i as f64 - im) * (i as f64 - im)));
     let slope = sxy / sxx;
     let resid = |i: usize| x[i] - (xm + slope * (i as f64 - im));
     let tol = |i: usize| 0.5 * q[i] + X_UNIFORM_RTOL * slope.abs();
@@ -594,11 +596,11 @@ pub fn uniform_x(x: &[f64], q: &[f64], linenos: &[usize], unit: &str, factor: f6
     })
 }
 
-/// Σ x by Neumaier's compensated summation: the mean of a long x column without the O(n·ε)
-/// drift of a running sum (an x column of 10⁶ points in mm would lose 6 digits).
-fn compensated_sum(x: &[f64]) -> f64 {
+/// Σ x by Neumaier's compensated summation: the sums of the fit of a long x column without
+/// the O(n·ε) drift of a running sum (Σ(i − ī)² of 10⁶ points passes 2⁵³).
+fn compensated_sum(x: impl Iterator<Item = f64>) -> f64 {
     let (mut sum, mut c) = (0.0f64, 0.0f64);
-    for &v in x {
+    for v in x {
         let t = sum + v;
         c += if sum.abs() >= v.abs() { (sum - t) + v } else { (v - t) + sum };
         sum = t;

@@ -10,6 +10,9 @@
 
 use std::borrow::Cow;
 use std::collections::HashSet;
+use std::sync::LazyLock;
+
+use regex::Regex;
 
 /// Tokens read as a dropout (NaN), compared case-insensitively after stripping blanks. The
 /// CAPTIF profilometer files write `NaN`; the others are what spreadsheets, loggers and
@@ -91,9 +94,13 @@ pub fn split_lines(text: &str) -> Vec<&str> {
 ///
 /// Rust's `f64` grammar is Python's for ASCII (signs, `inf`/`infinity`/`nan` in any case,
 /// `1.`, `.5`, exponents; both round correctly); Python also allows one `_` between two
-/// digits (PEP 515), removed here before parsing. Python's non-ASCII decimal digits are not
-/// read.
+/// digits (PEP 515), removed here before parsing, and reads any script's decimal digits
+/// (`"١٫٥"` is not a number, `"١.٥"` is 1.5).
 pub fn parse_float(tok: &str) -> Option<f64> {
+    if !tok.is_ascii() {
+        let ascii: String = tok.chars().map(|c| ascii_digit(c).unwrap_or(c)).collect();
+        return if ascii.is_ascii() { parse_float(&ascii) } else { None };
+    }
     if !tok.contains('_') {
         return tok.parse().ok();
     }
@@ -105,6 +112,30 @@ pub fn parse_float(tok: &str) -> Option<f64> {
     } else {
         None
     }
+}
+
+static DECIMAL_DIGIT: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"^\p{Nd}$").expect("static pattern"));
+static NOT_PRINTABLE: LazyLock<Regex> =
+    LazyLock::new(|| Regex::new(r"^[\p{C}\p{Z}]$").expect("static pattern"));
+
+fn is_char(re: &Regex, c: char) -> bool {
+    re.is_match(c.encode_utf8(&mut [0; 4]))
+}
+
+/// The ASCII digit of a decimal digit of any script (general category Nd), as Python's
+/// `float` and `int` read it. Unicode lays out every script's digits as ten consecutive code
+/// points 0–9 (a stability policy), runs of several scripts' digits adjoining, so a digit's
+/// value is its distance from the start of its run, modulo 10.
+fn ascii_digit(c: char) -> Option<char> {
+    if c.is_ascii() || !is_char(&DECIMAL_DIGIT, c) {
+        return None;
+    }
+    let mut start = u32::from(c);
+    while let Some(p) = start.checked_sub(1).and_then(char::from_u32).filter(|&p| is_char(&DECIMAL_DIGIT, p))
+    {
+        start = u32::from(p);
+    }
+    char::from_digit((u32::from(c) - start) % 10, 10)
 }
 
 /// What a field is.
@@ -224,11 +255,14 @@ pub fn repr(s: &str) -> String {
                 out.push('\\');
                 out.push(c);
             }
-            c if c < ' ' || ('\u{7f}'..='\u{a0}').contains(&c) || c == '\u{ad}' => {
-                out.push_str(&format!("\\x{:02x}", u32::from(c)));
-            }
-            c if c.is_whitespace() && c != ' ' || ('\u{200b}'..='\u{200f}').contains(&c) => {
-                out.push_str(&format!("\\u{:04x}", u32::from(c)));
+            // Python escapes what str.isprintable refuses: categories C and Z but the space
+            c if c != ' ' && (c.is_control() || !c.is_ascii() && is_char(&NOT_PRINTABLE, c)) => {
+                let code = u32::from(c);
+                out.push_str(&match code {
+                    0..=0xff => format!("\\x{code:02x}"),
+                    0x100..=0xffff => format!("\\u{code:04x}"),
+                    _ => format!("\\U{code:08x}"),
+                });
             }
             c => out.push(c),
         }

@@ -98,3 +98,27 @@ fn a_jittered_x_column_is_refused_with_the_worst_line() {
     assert!(reason.starts_with("x column not uniform: step varies from 0.7 to 1.3 mm"), "{reason}");
     assert!(reason.contains("line 7"), "{reason}");
 }
+
+#[test]
+fn names_are_words_as_python_regexes_have_them() {
+    // Python's \w holds ² (a number): "x²" is not the x column, so z, x² read as z = column 0
+    assert_eq!(role("x\u{b2}"), None);
+    assert_eq!(role("Distance (mm)"), Some(Role::X));
+    assert_eq!(role("Data Point No"), Some(Role::Index));
+    assert_eq!(role("point #"), None); // "#" then the end: no word boundary in Python
+    assert_eq!(role("point #1"), Some(Role::Index));
+    assert!(!DATA_MARKER.is_match("*****DATA*****\u{bd}"));
+    assert!(DATA_MARKER.is_match("*****DATA*****"));
+}
+
+#[test]
+fn a_long_uniform_column_fits_its_step_to_the_last_bits() {
+    // 6·10⁵ points printed to 4 decimals of a 0.0375 mm step: every printed value is exact
+    // to 1e-4 mm, so the least-squares step is 0.0375 mm to within rounding of the sums
+    let n = 600_000;
+    let x: Vec<f64> = (0..n).map(|i| format!("{:.4}", i as f64 * 0.0375).parse::<f64>().unwrap() / 1000.0).collect();
+    let q = vec![1e-7; n];
+    let lines: Vec<usize> = (1..=n).collect();
+    let fit = uniform_x(&x, &q, &lines, "mm", 1e-3).unwrap();
+    assert!((fit.dx / 3.75e-5 - 1.0).abs() < 1e-13, "{}", fit.dx);
+}

@@ -87,3 +87,21 @@ fn bytes_decode_as_utf8_else_latin1() {
     assert_eq!(decode(b"\xef\xbb\xbfz (\xc2\xb5m)"), "z (µm)");
     assert_eq!(decode(b"z (\xb5m)"), "z (µm)");
 }
+
+#[test]
+fn decimal_digits_of_any_script_are_read_as_python_reads_them() {
+    // float("١.٥"), float("３"), float("𝟗") in CPython: 1.5, 3.0, 9.0
+    assert_eq!(parse_float("\u{661}.\u{665}"), Some(1.5));
+    assert_eq!(parse_float("\u{ff13}"), Some(3.0));
+    assert_eq!(parse_float("\u{1d7d7}"), Some(9.0)); // MATHEMATICAL BOLD DIGIT NINE, 2nd run of 5
+    assert_eq!(parse_float("\u{b2}"), None); // ² is a number but not a decimal digit
+    assert_eq!(parse_float("1\u{a0}"), None);
+}
+
+#[test]
+fn repr_escapes_what_python_does_not_print() {
+    assert_eq!(repr("\u{feff}3"), "'\\ufeff3'");
+    assert_eq!(repr("a\u{2060}\u{e000}"), "'a\\u2060\\ue000'");
+    assert_eq!(repr("\u{10ffff}"), "'\\U0010ffff'");
+    assert_eq!(repr("x²½µ"), "'x²½µ'");
+}
