@@ -2316,6 +2316,11 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "read_x3p-not-a-zip": lambda: _core.read_x3p(b"PK\x03\x04", "auto", []),
     "read_x3p-mask-unknown": lambda: _core.read_x3p(b"", "everything", []),
     "read_x3p-mask-numbers": lambda: _core.read_x3p(b"", [1, 2], []),
+    "calibrate_fit-two-points": lambda: _core.calibrate_fit(np.ones(2), np.ones(2), np.ones(2)),
+    "calibrate_fit-mu-nan": lambda: _core.calibrate_fit(np.ones(3), np.ones(3), np.full(3, NAN)),
+    "load_exponent_fit-two-pressures": lambda: _core.load_exponent_fit(
+        np.array([1e5, 2e5]), np.ones(2), 2e5
+    ),
     "length_unit-not-a-string": lambda: _core.length_unit(1.0),
     "to_metres-not-an-array": lambda: _core.to_metres("mm", 1e-3),
     "dma_table-data-and-rows": lambda: _core.dma_table(_core.DmaSpec(), data=b"", rows=[]),

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
+from rubbertrac_rs._core import InvalidDataError
 from rubbertrac_rs._validation import as_float_array
 from rubbertrac_rs.friction._model import FrictionModel
 from rubbertrac_rs.material._master import MasterCurve
@@ -66,14 +65,6 @@ class Calibration:
     tau_s_velocities: NDArray[np.float64] | None = None
     tau_s_values: NDArray[np.float64] | None = None
     tau_s_values_stderr: NDArray[np.float64] | None = None
-
-
-def _hat_basis(v: NDArray[np.float64], nodes: NDArray[np.float64]) -> NDArray[np.float64]:
-    """B[i, k]: the piecewise-linear interpolant in ln v through the unit vector e_k, constant
-    beyond the end nodes (so τ_s(v) = Σ_k τ_k B_k(v) is np.interp of the τ_k in ln v)."""
-    lv, ln = np.log(v), np.log(nodes)
-    eye = np.eye(nodes.size)
-    return np.column_stack([np.interp(lv, ln, eye[k]) for k in range(nodes.size)])
 
 
 class _TauLaw:
@@ -154,165 +145,49 @@ def calibrate(
             f"mu of shape {m.shape} does not broadcast against the points of shape {np.shape(r.mu)}"
         ) from None
     y = np.broadcast_to(m, shape).ravel()
-    if not np.all(np.isfinite(y)):
-        raise InvalidDataError("mu: values must be finite")
-    if y.size < 3:
-        raise InsufficientDataError(f"mu: {y.size} points; the fit of b and tau_s needs at least 3")
-    if not np.all(np.broadcast_to(r.solved, shape)):
+    if y.size and not np.all(np.broadcast_to(r.solved, shape)):
         raise InvalidDataError("pressure: the chain has no solution at some points")
     p = np.broadcast_to(np.asarray(pressure, dtype=float), shape).ravel()
-    h = np.broadcast_to(r.mu_hys, shape).ravel()
-    a = np.broadcast_to(r.contact_area, shape).ravel() / p
-    if sigma is None:
-        w = np.ones_like(y)
-    else:
+    h = np.ascontiguousarray(np.broadcast_to(r.mu_hys, shape).ravel())
+    a = np.ascontiguousarray(np.broadcast_to(r.contact_area, shape).ravel() / p)
+    s = None
+    if sigma is not None:
         try:
             s = np.broadcast_to(as_float_array("sigma", sigma), shape).ravel()
         except ValueError:
             raise InvalidDataError(
                 f"sigma of shape {np.shape(sigma)} does not broadcast to the data's {shape}"
             ) from None
-        if not np.all(np.isfinite(s) & (s > 0)):
-            raise InvalidDataError("sigma: uncertainties must be finite and > 0")
-        w = 1.0 / s
+    nodes = v_pts = None
     if tau_s_velocities is not None:
         nodes = as_float_array("tau_s_velocities", tau_s_velocities, ndim=(1,))
-        if (
-            nodes.size < 2
-            or not np.all(np.isfinite(nodes) & (nodes > 0))
-            or np.any(np.diff(nodes) <= 0)
-        ):
-            raise InvalidDataError(
-                "tau_s_velocities: at least 2 finite velocities > 0, strictly increasing"
-            )
         v_pts = np.broadcast_to(np.asarray(velocity, dtype=float), shape).ravel()
-        return _calibrate_law(
-            track,
-            material,
-            hysteresis_prefactor,
-            y,
-            w,
-            sigma is not None,
-            h,
-            a,
-            _hat_basis(v_pts, nodes),
-            nodes,
-            shape,
-            r,
-        )
-    x = np.column_stack([h, a])
-    xs = x * w[:, None]
-    ys = y * w
-    # columns scaled to unit norm for the conditioning of the normal equations
-    norms = np.linalg.norm(xs, axis=0)
-    if not np.all(norms > 0):
-        raise InsufficientDataError("mu: the points carry no hysteresis or no adhesion term")
-    u = xs / norms
-    if np.linalg.cond(u) > 1e8:
-        raise InsufficientDataError(
-            "mu: hysteresis and adhesion terms are proportional over these points; "
-            "measure over a wider range of velocity or pressure to separate b and tau_s"
-        )
-    coef, *_ = np.linalg.lstsq(u, ys, rcond=None)
-    b, tau = coef / norms
-    at_bound = bool(tau < 0)
-    cov: NDArray[np.float64] = np.zeros((2, 2))
-    dof = max(y.size - 2, 1)
-    if at_bound:
-        tau = 0.0
-        b = float(ys @ xs[:, 0] / (xs[:, 0] @ xs[:, 0]))
-        res_w = ys - xs[:, 0] * b
-        s2 = 1.0 if sigma is not None else float(res_w @ res_w) / max(y.size - 1, 1)
-        cov[0, 0] = s2 / float(xs[:, 0] @ xs[:, 0])
-    else:
-        res_w = ys - xs @ np.array([b, tau])
-        s2 = 1.0 if sigma is not None else float(res_w @ res_w) / dof
-        cov = np.asarray(s2 * np.linalg.inv(xs.T @ xs), dtype=np.float64)
-    if not b > 0:
-        raise InvalidParameterError(
-            f"b: the data give b = {b:.4g} <= 0; the hysteresis term cannot explain them"
-        )
-    model = FrictionModel(
-        track, material, tau_s=float(tau), b=float(b), hysteresis_prefactor=hysteresis_prefactor
+    c = _core.calibrate_fit(
+        h,
+        a,
+        np.ascontiguousarray(y),
+        None if s is None else np.ascontiguousarray(s),
+        nodes,
+        None if v_pts is None else np.ascontiguousarray(v_pts),
     )
-    resid = y - (b * h + tau * a)
+    cov = c.covariance
+    law = None if nodes is None else _TauLaw(nodes.copy(), c.tau_s.copy())
+    tau = float(c.tau_s[0]) if law is None else law
+    model = FrictionModel(
+        track, material, tau_s=tau, b=c.b, hysteresis_prefactor=hysteresis_prefactor
+    )
     return Calibration(
-        b=float(b),
-        tau_s=float(tau),
+        b=c.b,
+        tau_s=math.nan if law is not None else float(c.tau_s[0]),
         b_stderr=math.sqrt(max(cov[0, 0], 0.0)),
-        tau_s_stderr=math.sqrt(max(cov[1, 1], 0.0)),
+        tau_s_stderr=math.nan if law is not None else math.sqrt(max(cov[1, 1], 0.0)),
         covariance=cov,
-        tau_s_at_bound=at_bound,
-        residuals=resid.reshape(shape),
-        rms=float(np.sqrt(np.mean(resid**2))),
+        tau_s_at_bound=c.at_bound,
+        residuals=c.residuals.reshape(shape),
+        rms=c.rms,
         model=model,
         extrapolated=int(np.count_nonzero(np.broadcast_to(r.extrapolated, shape))),
-    )
-
-
-def _calibrate_law(
-    track: Track,
-    material: MasterCurve,
-    hysteresis_prefactor: str | float,
-    y: NDArray[np.float64],
-    w: NDArray[np.float64],
-    absolute: bool,
-    h: NDArray[np.float64],
-    a: NDArray[np.float64],
-    basis: NDArray[np.float64],
-    nodes: NDArray[np.float64],
-    shape: tuple[int, ...],
-    r: Any,
-) -> Calibration:
-    """The τ_s(v) branch of :func:`calibrate`: NNLS over (b, τ_1 … τ_K)."""
-    x = np.column_stack([h, a[:, None] * basis])
-    xs = x * w[:, None]
-    ys = y * w
-    if y.size < x.shape[1] + 1:
-        raise InsufficientDataError(
-            f"mu: {y.size} points for {x.shape[1]} parameters (b and {nodes.size} node values)"
-        )
-    norms = np.linalg.norm(xs, axis=0)
-    if not np.all(norms > 0):
-        raise InsufficientDataError(
-            "tau_s_velocities: some node has no measured velocity near it (its column is 0)"
-        )
-    u = np.ascontiguousarray(xs / norms)
-    coef_u = _core.nnls(u, np.ascontiguousarray(ys)).x
-    coef = coef_u / norms
-    b, taus = float(coef[0]), coef[1:]
-    if not b > 0:
-        raise InvalidParameterError(
-            f"b: the data give b = {b:.4g} <= 0; the hysteresis term cannot explain them"
-        )
-    free = coef > 0
-    res_w = ys - xs @ coef
-    dof = max(y.size - int(free.sum()), 1)
-    s2 = 1.0 if absolute else float(res_w @ res_w) / dof
-    cov = np.zeros((coef.size, coef.size))
-    xa = xs[:, free]
-    if np.linalg.cond(xa) > 1e12:
-        raise InsufficientDataError(
-            "mu: b and the node values of tau_s are not separated by these points"
-        )
-    cov[np.ix_(free, free)] = s2 * np.linalg.inv(xa.T @ xa)
-    law = _TauLaw(nodes.copy(), taus.copy())
-    model = FrictionModel(
-        track, material, tau_s=law, b=b, hysteresis_prefactor=hysteresis_prefactor
-    )
-    resid = y - x @ coef
-    return Calibration(
-        b=b,
-        tau_s=math.nan,
-        b_stderr=math.sqrt(max(cov[0, 0], 0.0)),
-        tau_s_stderr=math.nan,
-        covariance=cov,
-        tau_s_at_bound=bool(np.any(taus == 0)),
-        residuals=resid.reshape(shape),
-        rms=float(np.sqrt(np.mean(resid**2))),
-        model=model,
-        extrapolated=int(np.count_nonzero(np.broadcast_to(r.extrapolated, shape))),
-        tau_s_velocities=nodes.copy(),
-        tau_s_values=taus.copy(),
-        tau_s_values_stderr=np.sqrt(np.maximum(np.diag(cov)[1:], 0.0)),
+        tau_s_velocities=None if nodes is None else nodes.copy(),
+        tau_s_values=None if law is None else c.tau_s.copy(),
+        tau_s_values_stderr=None if law is None else np.sqrt(np.maximum(np.diag(cov)[1:], 0.0)),
     )

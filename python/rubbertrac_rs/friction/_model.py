@@ -491,8 +491,6 @@ class FrictionModel(Immutable):
             solution.
         """
         p = as_float_array("pressures", pressures, ndim=(1,))
-        if np.unique(p).size < 3:
-            raise InvalidDataError(f"pressures: need at least 3 distinct pressures, got {p}")
         v = positive("velocity", velocity)
         t = finite("temperature", temperature)
         r = self.evaluate(p, v, t)
@@ -503,29 +501,16 @@ class FrictionModel(Immutable):
             if reference_pressure is None
             else positive("reference_pressure", reference_pressure)
         )
-        x = np.log(p / pm)
-        if np.any(np.asarray(r.mu) <= 0):
-            raise InvalidDataError(
-                "pressures: μ_k = 0 at some pressures (a confined contact without adhesion): "
-                "no power law μ_0 (σ0/p_m)^(−n) fits it"
-            )
-        y = np.log(r.mu)
-        a = np.column_stack([np.ones_like(x), -x])
-        coef, *_ = np.linalg.lstsq(a, y, rcond=None)
-        resid = y - a @ coef
-        dof = max(p.size - 2, 1)
-        s2 = float(resid @ resid) / dof
-        cov = s2 * np.linalg.inv(a.T @ a)
-        mu0 = float(np.exp(coef[0]))
+        f = _core.load_exponent_fit(p, np.ascontiguousarray(r.mu, dtype=np.float64), pm)
         return LoadExponent(
-            mu_0=mu0,
-            n=float(coef[1]),
+            mu_0=f.mu_0,
+            n=f.n,
             reference_pressure=pm,
-            mu_0_stderr=mu0 * math.sqrt(max(cov[0, 0], 0.0)),
-            n_stderr=math.sqrt(max(cov[1, 1], 0.0)),
+            mu_0_stderr=f.mu_0_stderr,
+            n_stderr=f.n_stderr,
             pressures=p,
             mu=np.asarray(r.mu),
-            rms_log_residual=float(np.sqrt(np.mean(resid**2))),
+            rms_log_residual=f.rms_log_residual,
         )
 
     def tire(

@@ -10,6 +10,7 @@ use pyo3::prelude::*;
 mod arrays;
 mod contact;
 mod errors;
+mod friction;
 mod io;
 mod material;
 mod material_fit;
@@ -100,5 +101,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     payne::register(m)?;
     tire::register(m)?;
     io::register(m)?;
+    friction::register(m)?;
     Ok(())
 }

@@ -6,9 +6,12 @@
 //!   with the work shared by the points of one (v, T) done once.
 //! * [`thermal`] — frictional heating (docs/model.md §8): the flash temperature of a sliding
 //!   contact and the per-point contact temperature T_c = T_bulk + ΔT(μ_k(T_c)).
+//! * [`calibrate`] — b and τ_s fitted to measured μ (linear in both), and the load exponent
+//!   μ_k = μ_0 (σ0/p_m)^(−n) (Eq. 22).
 //! * [`tread`] — tread deformation friction μ_D and μ = μ_C + μ_D (Eqs. 2–6, docs/model.md §5).
 
 pub mod adhesion;
+pub mod calibrate;
 pub mod hysteresis;
 pub mod model;
 pub mod thermal;

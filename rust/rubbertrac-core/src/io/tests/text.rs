@@ -116,7 +116,8 @@ fn a_long_uniform_column_fits_its_step_to_the_last_bits() {
     // 6·10⁵ points printed to 4 decimals of a 0.0375 mm step: every printed value is exact
     // to 1e-4 mm, so the least-squares step is 0.0375 mm to within rounding of the sums
     let n = 600_000;
-    let x: Vec<f64> = (0..n).map(|i| format!("{:.4}", i as f64 * 0.0375).parse::<f64>().unwrap() / 1000.0).collect();
+    let x: Vec<f64> =
+        (0..n).map(|i| format!("{:.4}", i as f64 * 0.0375).parse::<f64>().unwrap() / 1000.0).collect();
     let q = vec![1e-7; n];
     let lines: Vec<usize> = (1..=n).collect();
     let fit = uniform_x(&x, &q, &lines, "mm", 1e-3).unwrap();
