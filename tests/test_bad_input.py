@@ -2321,6 +2321,19 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "load_exponent_fit-two-pressures": lambda: _core.load_exponent_fit(
         np.array([1e5, 2e5]), np.ones(2), 2e5
     ),
+    "general_law_grid-short": lambda: _core.general_law_grid(1e5, np.array([1e5])),
+    "general_law_table-nan": lambda: _core.general_law_table(
+        1e5, np.array([1e4, 1e5]), np.array([1.0, NAN])
+    ),
+    "check_law_values-zero": lambda: _core.check_law_values(np.zeros((2, 2)), "table"),
+    "handover_pressures-decades-seven": lambda: _core.handover_pressures(1e5, 7.0),
+    "velocity_nodes-not-an-array": lambda: _core.velocity_nodes("fast"),
+    "interpolate_in_velocity-one-node": lambda: _core.interpolate_in_velocity(
+        np.ones(1), np.ones((1, 2)), np.ones(3)
+    ),
+    "continue_low_pressures-shapes": lambda: _core.continue_low_pressures(
+        np.ones((2, 3)), np.ones((2, 2), bool), np.ones(3), np.ones(2), 20.0, 1e5
+    ),
     "length_unit-not-a-string": lambda: _core.length_unit(1.0),
     "to_metres-not-an-array": lambda: _core.to_metres("mm", 1e-3),
     "dma_table-data-and-rows": lambda: _core.dma_table(_core.DmaSpec(), data=b"", rows=[]),

@@ -204,7 +204,7 @@ def test_velocity_interpolation_of_the_law_agrees_with_sampling_every_slip(
     # The hand-over samples μ_k at 64 sliding velocities per decade and interpolates in
     # (ln v, ln μ) for the slips between; sampling each slip's own v_s is the reference. The
     # linear interpolation error is ~h² |d² ln μ/d(ln v)²|/8 with h = ln 10/64: ~1e-5 here.
-    import rubbertrac_rs.friction._model as fm
+    from rubbertrac_rs import _core
 
     model = rt.FrictionModel(
         tracks["captif-1"], rt.representative_compound(), tau_s=1e6, thermal=rt.FlashTemperature()
@@ -212,9 +212,9 @@ def test_velocity_interpolation_of_the_law_agrees_with_sampling_every_slip(
     tire = model.tire(*GEOM, mu_s=1.5, vehicle_speed=30.0, temperature=20.0)
     s = np.linspace(0.0, 1.0, 2001)  # more slips than velocity nodes (353): interpolated
     vs = np.maximum(s * 30.0, 1e-4)[:, None] * np.ones((1, 3))
-    assert fm._velocity_nodes(vs, np.ones((s.size, 3))) is not None
+    assert _core.velocity_nodes(np.ascontiguousarray(vs[:, 0])) is not None
     fast = tire.curve(s).mu
-    monkeypatch.setattr(fm, "_velocity_nodes", lambda v, p: None)
+    monkeypatch.setattr(_core, "velocity_nodes", lambda v: None)
     exact = tire.curve(s).mu
     np.testing.assert_allclose(fast, exact, rtol=5e-5, atol=1e-12)
     assert fast[-1] == exact[-1]  # the fastest slip is a node

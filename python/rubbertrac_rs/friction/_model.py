@@ -18,11 +18,8 @@ from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import (
     DEFAULT_HYSTERESIS_PREFACTOR,
     DEFAULT_SPECTRUM_LENGTH,
-    TIRE_FLOOR_PRESSURE_RATIO,
-    TIRE_MIN_HOLDING_RATIO,
     TIRE_MIN_SLIDING_VELOCITY,
     TIRE_PRESSURE_DECADES,
-    TIRE_VELOCITY_NODES_PER_DECADE,
 )
 from rubbertrac_rs._validation import as_float_array, finite, positive, real
 from rubbertrac_rs._warnings import DescriptorWarning
@@ -588,31 +585,31 @@ class FrictionModel(Immutable):
             The friction model does not hold down to p_m/10 at the vehicle speed or the
             velocity floor (the message says what to change).
         """
-        from rubbertrac_rs.tire._general import PRESSURE_POINTS_PER_DECADE, GeneralBrushTire
+        from rubbertrac_rs.tire._general import GeneralBrushTire
 
         vmin = positive("min_velocity", min_velocity)
-        dec = positive("pressure_decades", pressure_decades)
-        if dec > 6.0:
-            raise InvalidParameterError(f"pressure_decades must be in (0, 6], got {dec}")
         t = finite("temperature", temperature)
         vx = positive("vehicle_speed", vehicle_speed)
         pm = _core.TireGeometry(load, contact_length, width, kx).peak_pressure  # Eq. 25
-        k = max(int(math.ceil(dec * PRESSURE_POINTS_PER_DECADE)), 2)
-        grid = pm * 10.0 ** (np.linspace(-dec, 0.0, k + 1))
-        grid[-1] = pm
-        holding = TIRE_MIN_HOLDING_RATIO * pm
+        # the floor node, then p_m·10^(−decades..0) (the core's hand-over grid)
+        grid = _core.handover_pressures(pm, real("pressure_decades", pressure_decades))
 
         def sample(pp: NDArray[np.float64], vv: NDArray[np.float64]) -> NDArray[np.float64]:
             r = self.evaluate(pp, vv, t)
             mu = np.array(r.mu, dtype=np.float64, ndmin=2)
             ok = np.array(np.asarray(r.solved) & ~np.asarray(r.confined) & (mu > 0), ndmin=2)
-            return _continue_low_pressures(mu, ok, pp, vv, holding, t)
+            # the low-pressure rule (readings.rs TIRE_LOW_PRESSURE_RULE)
+            return _core.continue_low_pressures(
+                mu, np.ascontiguousarray(ok), np.ascontiguousarray(pp[0]), vv[:, 0].copy(), t, pm
+            )
 
         def law(p: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
             # column 0 is the floor node: the rule's constant continuation below the grid
             pp = np.array(p, ndmin=2)[:, 1:]
             vv = np.maximum(np.array(v, ndmin=2)[:, 1:], vmin)
-            nodes = _velocity_nodes(vv, pp)
+            rows = np.ascontiguousarray(vv[:, 0])
+            uniform = np.all(vv == rows[:, None]) and np.all(pp == pp[0])
+            nodes = _core.velocity_nodes(rows) if uniform else None
             if nodes is None:
                 out = sample(pp, vv)
             else:
@@ -621,10 +618,9 @@ class FrictionModel(Immutable):
                 table = sample(
                     np.broadcast_to(pp[0], shape), np.broadcast_to(nodes[:, None], shape)
                 )
-                out = _interpolate_in_velocity(np.log(nodes), np.log(table), np.log(vv[:, 0]))
+                out = _core.interpolate_in_velocity(nodes, table, rows)
             return np.concatenate([out[:, :1], out], axis=1)
 
-        grid = np.concatenate([[pm * TIRE_FLOOR_PRESSURE_RATIO], grid])
         # fail early, at construction, at both ends of the velocity range
         vs = np.array([vmin, max(vx, vmin)])
         law(np.broadcast_to(grid, (2, grid.size)), np.broadcast_to(vs[:, None], (2, grid.size)))
@@ -672,67 +668,6 @@ class FrictionModel(Immutable):
             f"hysteresis_prefactor={self.hysteresis_prefactor!r}, "
             f"spectrum_length={self.spectrum_length!r}, thermal={self.thermal!r})"
         )
-
-
-def _velocity_nodes(v: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64] | None:
-    """Velocity nodes of the tire's law (``TIRE_VELOCITY_NODES_PER_DECADE`` per decade from the
-    lowest to the highest sliding velocity of the rows, both ends exact), or None where
-    sampling every row is cheaper or the rows do not share one pressure grid."""
-    rows = v[:, 0]
-    lo, hi = float(rows.min()), float(rows.max())
-    if hi <= lo or not (np.all(v == rows[:, None]) and np.all(p == p[0])):
-        return None
-    k = int(math.ceil(math.log10(hi / lo) * TIRE_VELOCITY_NODES_PER_DECADE)) + 1
-    if 2 * k >= np.unique(rows).size:
-        return None
-    nodes = np.exp(np.linspace(math.log(lo), math.log(hi), k))
-    nodes[0], nodes[-1] = lo, hi
-    return nodes
-
-
-def _interpolate_in_velocity(
-    ln_nodes: NDArray[np.float64], ln_table: NDArray[np.float64], ln_v: NDArray[np.float64]
-) -> NDArray[np.float64]:
-    """μ at the rows' velocities from the node rows, linear in (ln v, ln μ)."""
-    j = np.clip(np.searchsorted(ln_nodes, ln_v) - 1, 0, ln_nodes.size - 2)
-    w = ((ln_v - ln_nodes[j]) / (ln_nodes[j + 1] - ln_nodes[j]))[:, None]
-    return np.asarray(np.exp((1.0 - w) * ln_table[j] + w * ln_table[j + 1]))
-
-
-def _continue_low_pressures(
-    mu: NDArray[np.float64],
-    ok: NDArray[np.bool_],
-    p: NDArray[np.float64],
-    v: NDArray[np.float64],
-    holding: float,
-    temperature: float,
-) -> NDArray[np.float64]:
-    """The low-pressure rule of :meth:`FrictionModel.tire` (``TIRE_LOW_PRESSURE_RULE``):
-    per row (one sliding velocity, pressures increasing), μ below the lowest node from which
-    every node up to p_m holds (``ok``) is the value at that node."""
-    rows, cols = p.shape
-    bad = ~ok
-    # the last failing node of each row (−1: none); the rule holds from the next one up
-    last_bad = np.where(bad.any(axis=1), cols - 1 - np.argmax(bad[:, ::-1], axis=1), -1)
-    first = last_bad + 1
-    p_first = np.where(first < cols, p[np.arange(rows), np.minimum(first, cols - 1)], np.inf)
-    refused = p_first > holding * (1 + 1e-12)
-    if refused.any():
-        i = int(np.argmax(refused))
-        j = int(last_bad[i])
-        raise InvalidDataError(
-            f"the tire cannot be built: the friction model does not hold at p = {p[i, j]:.4g} Pa, "
-            f"v = {v[i, j]:.4g} m/s, T = {temperature} °C, and the tire needs μ_k from "
-            f"p_m/10 = {holding:.4g} Pa up to p_m. At low pressures the usual cause is an "
-            "empirical φ that ends at its highest sample (use a Gaussian height distribution, "
-            "Track(..., heights=None), or a larger load or smaller patch to raise p_m); at "
-            "high pressures full contact (A_c/A_0 ≥ 1) or λ_min below the 1 nm floor (a track "
-            "with D close to 2; lower the load or check the descriptors). Check the units of "
-            "the track's descriptors (m) and the compound's moduli (Pa)"
-        )
-    below = np.arange(cols)[None, :] < first[:, None]
-    held = mu[np.arange(rows), np.minimum(first, cols - 1)]
-    return np.where(below, held[:, None], mu)
 
 
 def _ratio(a: float, b: float) -> float:

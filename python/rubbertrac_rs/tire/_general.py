@@ -18,8 +18,8 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
-from rubbertrac_rs._readings import DEFAULT_TIRE_STATIC_LAW, TIRE_STATIC_FIT_DECADES
-from rubbertrac_rs._validation import CORE_LIMITS, as_float_array, integer, positive, real
+from rubbertrac_rs._readings import DEFAULT_TIRE_STATIC_LAW
+from rubbertrac_rs._validation import as_float_array, integer, positive, real
 from rubbertrac_rs.tire._brush import (
     BrushCurve,
     BrushPeak,
@@ -30,33 +30,20 @@ from rubbertrac_rs.tire._brush import (
 
 __all__ = ["GeneralBrushTire"]
 
-#: Default pressure grid on which a callable law is sampled: p_m × 10^k for k from
-#: −PRESSURE_DECADES to 0 in steps of 1/PRESSURE_POINTS_PER_DECADE (241 nodes). Between the
-#: nodes ln μ is interpolated over ln p by PCHIP, which is exact for a power law; for a law
-#: whose log–log slope changes by 0.5 per decade the interpolation error is ~1e-7 relative.
-#: Below 1e-6 p_m (the last 2.5e-7 of the contact length at either end) the law is continued
-#: as the power law of its end slope.
-PRESSURE_DECADES = 6
-PRESSURE_POINTS_PER_DECADE = 40
-
 #: Slips per call of a velocity-dependent callable (its arrays are rows × pressure nodes).
 SLIPS_PER_CALL = 2048
 
 
 def _checked_values(name: str, values: Any, shape: tuple[int, ...], where: str) -> NDArray[Any]:
+    """The values a law returned, broadcast to ``shape`` and checked by the core (finite
+    friction coefficients > 0)."""
     try:
         arr = np.broadcast_to(np.asarray(values, dtype=np.float64), shape)
     except (ValueError, TypeError) as e:
         raise InvalidDataError(
             f"{name}: the law returned values that do not fit the {shape} {where} ({e})"
         ) from None
-    bad = ~(np.isfinite(arr) & (arr > 0.0))
-    if bad.any():
-        i = np.unravel_index(int(np.argmax(bad)), shape)
-        raise InvalidDataError(
-            f"{name}: the law returned {arr[i]} at {where} index {tuple(int(j) for j in i)}; "
-            "a friction coefficient must be finite and > 0"
-        )
+    _core.check_law_values(arr, where)
     return arr
 
 
@@ -93,9 +80,10 @@ class GeneralBrushTire(Immutable):
         v_x in m/s, > 0, for a velocity-dependent callable; None for μ(p).
     pressure_grid : array_like or None
         The nodes at which a callable is sampled (Pa, strictly increasing, > 0, reaching p_m;
-        nodes above p_m are dropped and p_m itself is added). Default:
-        ``PRESSURE_POINTS_PER_DECADE`` log-spaced nodes per decade over ``PRESSURE_DECADES``
-        decades below p_m.
+        nodes above p_m are dropped and p_m itself is added). Default: 40 log-spaced nodes per
+        decade over 6 decades below p_m (the core's ``tire::law::PRESSURE_DECADES``; PCHIP in
+        log–log between them is exact for a power law and within ~1e-7 for a law whose slope
+        changes by 0.5 per decade).
     static_law : {"load_exponent", "scaled"}
         **[reading]** How the static limit follows from the kinetic law (see
         :func:`static_law`): the paper's power law with the kinetic law's load exponent
@@ -168,20 +156,14 @@ class GeneralBrushTire(Immutable):
         self.p_m = pm
         if callable(mu):
             self._func: Callable[..., ArrayLike] | None = mu
-            if pressure_grid is None:
-                k = PRESSURE_DECADES * PRESSURE_POINTS_PER_DECADE
-                grid = pm * 10.0 ** (np.arange(-k, 1) / PRESSURE_POINTS_PER_DECADE)
-                grid[-1] = pm
-            else:
-                grid, _ = self._end_at_p_m(self._pressures("pressure_grid", pressure_grid))
-            # the static law's secant node, p_m/10^TIRE_STATIC_FIT_DECADES, sampled exactly
-            p_fit = pm * 10.0**-TIRE_STATIC_FIT_DECADES
-            if grid[0] < p_fit and not np.any(np.abs(grid / p_fit - 1) < 1e-9):
-                grid = np.sort(np.append(grid, p_fit))
-            self._p = grid
+            given = (
+                None if pressure_grid is None else as_float_array("pressure_grid", pressure_grid)
+            )
+            # the default grid, or the nodes given; the static law's secant node added
+            self._p = _core.general_law_grid(pm, given)
             self._table: NDArray[np.float64] | None = None
             if self.vehicle_speed is None:
-                vals = _checked_values("mu", mu(grid.copy()), grid.shape, "pressure_grid")
+                vals = _checked_values("mu", mu(self._p.copy()), self._p.shape, "pressure_grid")
                 self._table = np.ascontiguousarray(vals, dtype=np.float64)
         else:
             if self.vehicle_speed is not None:
@@ -199,13 +181,11 @@ class GeneralBrushTire(Immutable):
                     f"got {type(mu).__name__}"
                 ) from None
             self._func = None
-            self._p = self._pressures("pressure", p_raw)
-            m = as_float_array("mu", m_raw, ndim=(1,))
-            if m.shape != self._p.shape:
-                raise InvalidDataError(f"mu: {m.size} values for {self._p.size} pressures")
-            m = _checked_values("mu", m, m.shape, "table")
-            self._p, m_end = self._end_at_p_m(self._p, m)
-            self._table = np.ascontiguousarray(m_end)
+            self._p, self._table = _core.general_law_table(
+                pm,
+                as_float_array("pressure", p_raw, ndim=(1,)),
+                as_float_array("mu", m_raw, ndim=(1,)),
+            )
         self._ln_p = np.log(self._p)
         # the core checks the static-law name and μ_s now, on a flat law (no slips: no work);
         # the law itself is checked where it is used, by curve()
@@ -236,44 +216,6 @@ class GeneralBrushTire(Immutable):
         """S*_C = S*_aC/(1 + S*_aC) (Eq. 36); full sliding there only for a law without
         pressure dependence."""
         return self._geometry.critical_slip(self.mu_s)
-
-    def _end_at_p_m(
-        self, p: NDArray[np.float64], mu: NDArray[np.float64] | None = None
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
-        """Nodes (and values) ending exactly at p_m, where :func:`static_law` takes the last
-        column as μ(p_m): nodes beyond p_m are dropped (the patch never sees them) and p_m is
-        appended, its μ interpolated linearly in log–log between its neighbours."""
-        pm = self.p_m
-        keep = p < pm * (1 - 1e-12)
-        if keep.all() and abs(p[-1] - pm) <= 1e-12 * pm:
-            return p, mu
-        q = np.append(p[keep], pm)
-        if mu is None:
-            return q, None
-        m_pm = float(np.exp(np.interp(np.log(pm), np.log(p), np.log(mu))))
-        return q, np.append(mu[keep], m_pm)
-
-    def _pressures(self, name: str, value: ArrayLike) -> NDArray[np.float64]:
-        p = as_float_array(name, value, ndim=(1,))
-        if p.size < 2:
-            raise InvalidDataError(f"{name}: {p.size} pressure; at least 2 are needed")
-        bad = ~(np.isfinite(p) & (p > 0.0))
-        if bad.any():
-            i = int(np.argmax(bad))
-            raise InvalidDataError(f"{name}: value {p[i]} at index {i} is not a pressure > 0 (Pa)")
-        d = np.diff(p) <= 0
-        if d.any():
-            i = int(np.argmax(d))
-            raise InvalidDataError(
-                f"{name}: values {p[i]} and {p[i + 1]} at indices {i}, {i + 1}; "
-                "pressures must be strictly increasing"
-            )
-        if p[-1] < self.p_m * (1 - CORE_LIMITS["general_pm_cover_rtol"]):
-            raise InvalidDataError(
-                f"{name}: the last pressure {p[-1]} Pa is below the peak pressure "
-                f"p_m = {self.p_m} Pa of the patch; the law must cover [0, p_m]"
-            )
-        return p
 
     def _run(self, flat: NDArray[np.float64]) -> Any:
         if self._table is not None:

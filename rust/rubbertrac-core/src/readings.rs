@@ -290,6 +290,38 @@ pub const TIRE_STATIC_FIT_DECADES: f64 = 1.0;
 /// power-law tire's n < 1).
 pub const TIRE_STATIC_MAX_EXPONENT: f64 = 0.9;
 
+/// FrictionModel's tire hand-over **\[reading\]** (docs/model.md §6): sliding velocities
+/// below this (m/s) are taken at it (at S → 0 the slip velocity vanishes, where Eq. 11 has no
+/// excitation).
+pub const TIRE_MIN_SLIDING_VELOCITY: f64 = 1e-4;
+
+/// The tire hand-over **\[reading\]**: decades of pressure below p_m at which μ_k is sampled;
+/// below, the law is continued by the low-pressure rule.
+pub const TIRE_PRESSURE_DECADES: f64 = 3.0;
+
+/// The tire hand-over's low-pressure rule **\[reading\]** ("constant"): below the lowest
+/// pressure node from which the contact holds up to p_m at a slip's sliding velocity (the chain
+/// is solved and not confined to the largest scale), μ_k is continued at its value there
+/// (Amontons at the patch edges, where p → 0 and the contact mechanics has no useful answer).
+/// The tire is refused if that pressure lies above p_m·[`TIRE_MIN_HOLDING_RATIO`].
+pub const TIRE_LOW_PRESSURE_RULE: &str = "constant";
+
+/// See [`TIRE_LOW_PRESSURE_RULE`].
+pub const TIRE_MIN_HOLDING_RATIO: f64 = 0.1;
+
+/// The tire's lowest (flat) node, × p_m: below p_m·10^(−[`TIRE_PRESSURE_DECADES`]) μ_k is the
+/// value of the lowest sampled node (the constant rule), down to here and, by the tire's own
+/// end-slope continuation of a flat end, below.
+pub const TIRE_FLOOR_PRESSURE_RATIO: f64 = 1e-12;
+
+/// The tire hand-over samples μ_k at this many sliding velocities per decade (log-spaced
+/// between the slowest and the fastest slip of a call, both exact) and interpolates linearly in
+/// (ln v, ln μ) for the slips between them, when that is fewer evaluations than one per slip.
+/// μ_k(v) of a compound is smooth in ln v; measured on the demo (CAPTIF station 0, built-in
+/// compound, 20 m/s, 1001 slips): μ(S) within 1e-5 (9e-6 relative) of sampling every slip,
+/// isothermal and with flash heating, at 1/5–1/6 of the time.
+pub const TIRE_VELOCITY_NODES_PER_DECADE: f64 = 64.0;
+
 /// σ_s of Eqs. 13, 15, 17 **\[reading\]**: dimensionless, the summit rms height divided by ξ⊥,
 /// σ_s = s σ/ξ⊥ (`summit_scale` s, rms height σ in metres).
 #[inline]
@@ -313,6 +345,7 @@ pub fn named() -> Vec<(&'static str, &'static str)> {
         ("thermal_contact_length", ContactLength::NAMES[0]),
         ("thermal_heat_area", HeatArea::NAMES[0]),
         ("tire_static_law", StaticLaw::NAMES[0]),
+        ("tire_low_pressure_rule", TIRE_LOW_PRESSURE_RULE),
     ]
 }
 
@@ -329,5 +362,10 @@ pub fn table() -> Vec<(&'static str, f64)> {
         ("hysteresis_prefactor_printed", HysteresisPrefactor::Printed.value()),
         ("tire_static_fit_decades", TIRE_STATIC_FIT_DECADES),
         ("tire_static_max_exponent", TIRE_STATIC_MAX_EXPONENT),
+        ("tire_min_sliding_velocity", TIRE_MIN_SLIDING_VELOCITY),
+        ("tire_pressure_decades", TIRE_PRESSURE_DECADES),
+        ("tire_min_holding_ratio", TIRE_MIN_HOLDING_RATIO),
+        ("tire_floor_pressure_ratio", TIRE_FLOOR_PRESSURE_RATIO),
+        ("tire_velocity_nodes_per_decade", TIRE_VELOCITY_NODES_PER_DECADE),
     ]
 }

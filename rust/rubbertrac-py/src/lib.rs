@@ -17,6 +17,7 @@ mod material_fit;
 mod payne;
 mod surface;
 mod tire;
+mod tire_law;
 
 /// Sets the number of worker threads of every kernel; 0 restores the default.
 #[pyfunction]
@@ -100,6 +101,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     material_fit::register(m)?;
     payne::register(m)?;
     tire::register(m)?;
+    tire_law::register(m)?;
     io::register(m)?;
     friction::register(m)?;
     Ok(())

@@ -14,12 +14,15 @@
 //! * [`published`] — the curves f₁ (Eq. 35) and f₂ (Eq. 41) as the paper prints them.
 //! * [`general`] — any tabulated local law μ(p) (or μ(p, v_s) per slip), integrated over the
 //!   patch.
+//! * [`law`] — the pressure nodes and checks of a general law, and the rules of a friction
+//!   model's hand-over to the tire.
 //! * [`kinematics`] — slip from speeds, slip velocity and its shares (Eq. 1).
 
 mod beta;
 pub mod brush;
 pub mod general;
 pub mod kinematics;
+pub mod law;
 pub mod published;
 
 use rayon::prelude::*;
