@@ -2334,6 +2334,9 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "continue_low_pressures-shapes": lambda: _core.continue_low_pressures(
         np.ones((2, 3)), np.ones((2, 2), bool), np.ones(3), np.ones(2), 20.0, 1e5
     ),
+    "to_shear_angular-unit-khz": lambda: _core.to_shear_angular(
+        np.ones(2), np.ones(2), np.ones(2), "kHz", "shear"
+    ),
     "length_unit-not-a-string": lambda: _core.length_unit(1.0),
     "to_metres-not-an-array": lambda: _core.to_metres("mm", 1e-3),
     "dma_table-data-and-rows": lambda: _core.dma_table(_core.DmaSpec(), data=b"", rows=[]),

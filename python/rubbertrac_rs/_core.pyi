@@ -766,3 +766,20 @@ def continue_low_pressures(
     temperature: float,
     p_m: float,
 ) -> NDArray[np.float64]: ...
+
+# material: measured data as the master curves hold them (rubbertrac_core::material::units)
+class ShearTable:
+    @property
+    def omega(self) -> NDArray[np.float64]: ...
+    @property
+    def storage(self) -> NDArray[np.float64]: ...
+    @property
+    def loss(self) -> NDArray[np.float64]: ...
+
+def to_shear_angular(
+    frequency: NDArray[np.float64],
+    storage: NDArray[np.float64],
+    loss: NDArray[np.float64],
+    unit: Literal["Hz", "rad/s"],
+    modulus: Literal["shear", "tensile"],
+) -> ShearTable: ...

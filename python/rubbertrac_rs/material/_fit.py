@@ -116,13 +116,6 @@ class IsothermFit:
     merged: NDArray[np.int64]
 
 
-def _unit_modulus(unit: Any, modulus: Any) -> None:
-    if unit not in ("Hz", "rad/s"):
-        raise InvalidParameterError(f'unit must be "Hz" or "rad/s", got {unit!r}')
-    if modulus not in ("shear", "tensile"):
-        raise InvalidParameterError(f'modulus must be "shear" or "tensile", got {modulus!r}')
-
-
 def fit_prony(
     cls: type[MasterCurve],
     frequency: Any,
@@ -214,7 +207,6 @@ def from_isotherms(
     merge_decades: float | None,
 ) -> MasterCurve:
     """See :meth:`MasterCurve.from_isotherms`."""
-    _unit_modulus(unit, modulus)
     if isinstance(vertical, bool | np.bool_) and vertical:
         raise InvalidParameterError(
             'vertical must be False, "none", "temperature" or "fit", got True (say which)'
@@ -241,17 +233,18 @@ def from_isotherms(
         )
     ]
     merge = None if merge_decades is None else finite("merge_decades", merge_decades)
-    f = as_float_array("frequency", frequency, ndim=(1,))
-    gp = as_float_array("storage", storage, ndim=(1,))
-    gpp = as_float_array("loss", loss, ndim=(1,))
+    g = _core.to_shear_angular(
+        as_float_array("frequency", frequency, ndim=(1,)),
+        as_float_array("storage", storage, ndim=(1,)),
+        as_float_array("loss", loss, ndim=(1,)),
+        unit,
+        modulus,
+    )  # ω in rad/s, E = 3G
     t = as_float_array("temperature", temperature, ndim=(1,))
-    omega = 2.0 * np.pi * f if unit == "Hz" else f
-    if modulus == "tensile":
-        gp, gpp = gp / 3.0, gpp / 3.0
     r = _core.shift_isotherms(
-        omega,
-        gp,
-        gpp,
+        g.omega,
+        g.storage,
+        g.loss,
         t,
         tr,
         vert,

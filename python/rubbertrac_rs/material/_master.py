@@ -369,21 +369,18 @@ class MasterCurve(Immutable):
             Unknown ``unit`` or ``modulus``; ``t_ref`` not finite; ``extrapolate`` not a bool;
             ``shift`` of an unknown kind.
         """
-        if unit not in ("Hz", "rad/s"):
-            raise InvalidParameterError(f'unit must be "Hz" or "rad/s", got {unit!r}')
-        if modulus not in ("shear", "tensile"):
-            raise InvalidParameterError(f'modulus must be "shear" or "tensile", got {modulus!r}')
         if not isinstance(extrapolate, bool | np.bool_):
             raise InvalidParameterError(f"extrapolate must be True or False, got {extrapolate!r}")
         tr = finite("t_ref", t_ref)
         s = as_shift(shift)
-        f = as_float_array("frequency", frequency, ndim=(1,))
-        gp = as_float_array("storage", storage, ndim=(1,))
-        gpp = as_float_array("loss", loss, ndim=(1,))
-        omega = 2.0 * np.pi * f if unit == "Hz" else f
-        if modulus == "tensile":
-            gp, gpp = gp / 3.0, gpp / 3.0
-        args = (omega, gp, gpp, bool(extrapolate), tr)
+        g = _core.to_shear_angular(
+            as_float_array("frequency", frequency, ndim=(1,)),
+            as_float_array("storage", storage, ndim=(1,)),
+            as_float_array("loss", loss, ndim=(1,)),
+            unit,
+            modulus,
+        )  # ω in rad/s, E = 3G
+        args = (g.omega, g.storage, g.loss, bool(extrapolate), tr)
         kernel = _core.MasterCurveKernel.table(*args, None if s is None else s._kernel)
         return cls._new(kernel, tr, s, "table", bool(extrapolate), (("table", args),))
 

@@ -5,7 +5,10 @@
 //! reason alone, for the Python reader to prefix with the file (its `ScanFormatError` or
 //! `DmaFormatError`); a bad argument raises `InvalidParameterError` as everywhere.
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn, PyArrayMethods, PyReadonlyArray1,
+    PyReadonlyArrayDyn,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList, PyMapping, PyString};
 use rubbertrac_core::io::dma::{self, ColumnRef, DmaSpec as CoreSpec};
@@ -15,8 +18,9 @@ use rubbertrac_core::io::x3p::{self, Mask, X3pOptions};
 use rubbertrac_core::io::{decode_png as core_decode_png, tokens, units, MAX_PNG_PIXELS};
 use rubbertrac_core::Error;
 
-use crate::arrays::choice;
+use crate::arrays::{choice, slice1};
 use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
+use rubbertrac_core::material::units::{to_shear_angular as to_shear, FrequencyUnit, ModulusKind};
 
 /// A reader's refusal as `InvalidDataError(reason)`; anything else as usual.
 fn reason_only(e: Error) -> PyErr {
@@ -419,6 +423,36 @@ fn shiftlist<'py>(py: Python<'py>, rows: Bound<'py, PyAny>) -> PyResult<Bound<'p
 
 type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
+/// Measured moduli as the master curves hold them (`rubbertrac_core::material::units`).
+#[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
+pub struct ShearTable {
+    /// Angular frequencies, rad/s.
+    omega: Py<PyArray1<f64>>,
+    /// G′, Pa.
+    storage: Py<PyArray1<f64>>,
+    /// G″, Pa.
+    loss: Py<PyArray1<f64>>,
+}
+
+/// (ω in rad/s, G′, G″) of measured (frequency, storage, loss) in `unit` ("Hz", "rad/s") and
+/// of `modulus` kind ("shear", "tensile": E = 3G).
+#[pyfunction]
+fn to_shear_angular<'py>(
+    py: Python<'py>,
+    frequency: PyReadonlyArray1<'py, f64>,
+    storage: PyReadonlyArray1<'py, f64>,
+    loss: PyReadonlyArray1<'py, f64>,
+    unit: &Bound<'py, PyAny>,
+    modulus: &Bound<'py, PyAny>,
+) -> PyResult<ShearTable> {
+    let unit = choice("unit", unit, &FrequencyUnit::NAMES)?;
+    let kind = choice("modulus", modulus, &ModulusKind::NAMES)?;
+    let (f, s, l) = (slice1("frequency", &frequency)?, slice1("storage", &storage)?, slice1("loss", &loss)?);
+    let (w, g1, g2) = to_shear(f, s, l, unit, kind);
+    let array = |v: Vec<f64>| v.into_pyarray(py).unbind();
+    Ok(ShearTable { omega: array(w), storage: array(g1), loss: array(g2) })
+}
+
 /// A table of shift factors from delimited text: (T in °C, log10 a_T) arrays sorted by T.
 #[pyfunction]
 #[pyo3(signature = (data, delimiter=None))]
@@ -439,6 +473,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(dma_table, m)?)?;
     m.add_function(wrap_pyfunction!(shiftlist, m)?)?;
     m.add_function(wrap_pyfunction!(shift_table, m)?)?;
+    m.add_function(wrap_pyfunction!(to_shear_angular, m)?)?;
+    m.add_class::<ShearTable>()?;
     m.add_class::<TextProfile>()?;
     m.add_class::<DmaSpec>()?;
     m.add_class::<DmaTable>()?;

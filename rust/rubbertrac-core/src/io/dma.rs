@@ -16,6 +16,7 @@ use regex::Regex;
 use super::tokens::{self, float_repr, repr, strip, NanSet};
 use crate::error::{Error, Result};
 use crate::material::shift::ZERO_CELSIUS_IN_KELVIN;
+pub use crate::material::units::ModulusKind;
 
 fn fail(reason: impl Into<String>) -> Error {
     Error::data("dma", reason)
@@ -221,25 +222,6 @@ pub enum ColumnRef {
     Index(i64),
     /// Header name (compared as written, or normalised).
     Name(String),
-}
-
-/// The kind of the moduli.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModulusKind {
-    /// E′, E″.
-    Tensile,
-    /// G′, G″.
-    Shear,
-}
-
-impl ModulusKind {
-    /// `"tensile"` or `"shear"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModulusKind::Tensile => "tensile",
-            ModulusKind::Shear => "shear",
-        }
-    }
 }
 
 /// What the caller says about a DMA table: columns and units of roles, the modulus kind.

@@ -9,7 +9,8 @@
 //! ```
 //!
 //! The curve at T_ref is a Prony series ([`prony`]) or a measured table interpolated in log–log
-//! ([`table`]). [`MasterCurve::evaluate`] returns, at broadcast (ω, T) points, any of G′, G″,
+//! ([`table`]); measured data are brought to ω and the shear moduli by [`units`] (E = 3G).
+//! [`MasterCurve::evaluate`] returns, at broadcast (ω, T) points, any of G′, G″,
 //! |G*| = √(G′² + G″²), tan δ = G″/G′ and the loss compliance J″ = G″/|G*|² (Eq. 6).
 
 pub mod fit;
@@ -18,6 +19,7 @@ pub mod payne;
 pub mod prony;
 pub mod shift;
 pub mod table;
+pub mod units;
 
 use rayon::prelude::*;
 
