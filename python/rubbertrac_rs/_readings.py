@@ -8,6 +8,11 @@ from rubbertrac_rs import _core
 #: The core's named readings (readings.rs ``named()``), the defaults of the Python signatures
 #: that choose one: read here, declared nowhere in Python.
 _CORE_NAMED = dict(_core.named_readings())
+
+#: What DMA data are in (the core's material::units): ordinary or angular frequency, tensile
+#: (E = 3G) or shear moduli.
+FrequencyUnit = Literal["Hz", "rad/s"]
+ModulusKind = Literal["shear", "tensile"]
 DEFAULT_SPECTRUM_LENGTH = cast(
     Literal["xi_perp", "xi_par", "sigma"], _CORE_NAMED["spectrum_length"]
 )

@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InsufficientDataError, InvalidParameterError
+from rubbertrac_rs._readings import FrequencyUnit, ModulusKind
 from rubbertrac_rs._validation import as_float_array, finite, positive
 from rubbertrac_rs.material._shift import ShiftTable, as_shift
 
@@ -123,8 +124,8 @@ def fit_prony(
     loss: ArrayLike | None,
     *,
     t_ref: float | None,
-    unit: str,
-    modulus: str,
+    unit: FrequencyUnit,
+    modulus: ModulusKind,
     shift: Any,
     terms_per_decade: float,
     loss_weight: float,
@@ -196,8 +197,8 @@ def from_isotherms(
     temperature: ArrayLike,
     *,
     t_ref: float,
-    unit: str,
-    modulus: str,
+    unit: FrequencyUnit,
+    modulus: ModulusKind,
     vertical: Any,
     shift_on: Any,
     shift: Any,

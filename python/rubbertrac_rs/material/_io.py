@@ -31,6 +31,7 @@ from numpy.typing import NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._readings import ModulusKind
 from rubbertrac_rs._validation import CORE_LIMITS
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.material._shift import ShiftTable
@@ -86,7 +87,7 @@ class DmaData:
     temperature: NDArray[np.float64] | None
     isotherm: NDArray[np.int64] | None
     strain_amplitude: NDArray[np.float64] | None
-    modulus: str
+    modulus: ModulusKind
     path: Path | None
     t_ref: float | None = None
     t_ref_nominal: float | None = None

@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
+from rubbertrac_rs._readings import FrequencyUnit, ModulusKind
 from rubbertrac_rs._validation import as_float_array, finite
 from rubbertrac_rs.material import _fit
 from rubbertrac_rs.material._fit import IsothermFit, PronyFit
@@ -318,8 +319,8 @@ class MasterCurve(Immutable):
         loss: ArrayLike,
         *,
         t_ref: float,
-        unit: str = "Hz",
-        modulus: str = "shear",
+        unit: FrequencyUnit = "Hz",
+        modulus: ModulusKind = "shear",
         shift: Any = None,
         extrapolate: bool = False,
     ) -> MasterCurve:
@@ -437,8 +438,8 @@ class MasterCurve(Immutable):
         loss: ArrayLike | None = None,
         *,
         t_ref: float | None = None,
-        unit: str = "Hz",
-        modulus: str = "shear",
+        unit: FrequencyUnit = "Hz",
+        modulus: ModulusKind = "shear",
         shift: Any = None,
         terms_per_decade: float = 2.0,
         loss_weight: float = 1.0,
@@ -527,8 +528,8 @@ class MasterCurve(Immutable):
         temperature: ArrayLike,
         *,
         t_ref: float,
-        unit: str = "Hz",
-        modulus: str = "shear",
+        unit: FrequencyUnit = "Hz",
+        modulus: ModulusKind = "shear",
         vertical: bool | str = False,
         shift_on: str = "storage",
         shift: Any = None,
