@@ -82,12 +82,13 @@ class SelfAffine:
     model: str = "eq8"
 
     def __post_init__(self) -> None:
-        _hdc_model(self.model)
-        d = finite("D", self.D)
-        if not 2.0 < d < 3.0:
-            raise InvalidParameterError(f"D must be in the open interval (2, 3), got {d}")
-        positive("xi_perp", self.xi_perp)
-        positive("xi_par", self.xi_par)
+        # the core checks the descriptors' domain (descriptors::check)
+        _core.descriptor_values(
+            finite("D", self.D),
+            finite("xi_perp", self.xi_perp),
+            finite("xi_par", self.xi_par),
+            _hdc_model(self.model),
+        )
         for name in ("D_err", "xi_perp_err", "xi_par_err"):
             if finite(name, getattr(self, name)) < 0:
                 raise InvalidParameterError(f"{name} must be >= 0, got {getattr(self, name)}")

@@ -166,18 +166,18 @@ class Track(Immutable):
         summit_shift: float = DEFAULT_SUMMIT_SHIFT,
         model: Literal["eq8", "eq9"] = "eq8",
     ) -> None:
-        d, xp, xl = _check_descriptors(D, xi_perp, xi_par)
         from rubbertrac_rs.surface._fit import SelfAffine
 
-        given = SelfAffine.from_descriptors(d, xp, xl, model=model)
+        # the core checks the descriptors' domain
+        given = SelfAffine.from_descriptors(D, xi_perp, xi_par, model=model)
         if heights is None:
             samples, skew, kurt = None, 0.0, 3.0
         else:
             samples, skew, kurt = _normalised(heights)
         self._fill(
-            D=d,
-            xi_perp=xp,
-            xi_par=xl,
+            D=given.D,
+            xi_perp=given.xi_perp,
+            xi_par=given.xi_par,
             sigma=given.sigma,
             heights=samples,
             skewness=skew,
@@ -192,11 +192,8 @@ class Track(Immutable):
             paper_descriptors=None,
         )
 
-    def _fill(self, *, descriptors: SelfAffine | None, **fields: Any) -> None:
-        sigma_model = (
-            fields["xi_perp"] / math.sqrt(2.0) if descriptors is None else descriptors.sigma
-        )
-        self._set(**fields, _descriptors=descriptors, sigma_descriptors=sigma_model)
+    def _fill(self, *, descriptors: SelfAffine, **fields: Any) -> None:
+        self._set(**fields, _descriptors=descriptors, sigma_descriptors=descriptors.sigma)
         self._seal()
 
     @property
@@ -392,13 +389,6 @@ class Track(Immutable):
             f"skewness={self.skewness:.3g}, "
             f"s={self.summit_scale:.4g}, z0={self.summit_shift:.4g} m)"
         )
-
-
-def _check_descriptors(D: Any, xi_perp: Any, xi_par: Any) -> tuple[float, float, float]:
-    d = finite("D", D)
-    if not 2.0 < d < 3.0:
-        raise InvalidParameterError(f"D must be in the open interval (2, 3), got {d}")
-    return d, positive("xi_perp", xi_perp), positive("xi_par", xi_par)
 
 
 def _normalised(heights: ArrayLike) -> tuple[NDArray[np.float64], float, float]:
