@@ -2337,6 +2337,9 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "to_shear_angular-unit-khz": lambda: _core.to_shear_angular(
         np.ones(2), np.ones(2), np.ones(2), "kHz", "shear"
     ),
+    "merge_duplicate_frequencies-lengths": lambda: _core.merge_duplicate_frequencies(
+        np.ones(3), np.ones(2), np.ones(3)
+    ),
     "length_unit-not-a-string": lambda: _core.length_unit(1.0),
     "to_metres-not-an-array": lambda: _core.to_metres("mm", 1e-3),
     "dma_table-data-and-rows": lambda: _core.dma_table(_core.DmaSpec(), data=b"", rows=[]),

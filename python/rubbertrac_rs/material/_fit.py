@@ -243,7 +243,7 @@ def from_isotherms(
     )  # ω in rad/s, E = 3G
     t = as_float_array("temperature", temperature, ndim=(1,))
     r = _core.shift_isotherms(
-        g.omega,
+        g.frequency,
         g.storage,
         g.loss,
         t,

@@ -32,7 +32,6 @@ from numpy.typing import NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._readings import ModulusKind
-from rubbertrac_rs._validation import CORE_LIMITS
 from rubbertrac_rs.material._master import MasterCurve
 from rubbertrac_rs.material._shift import ShiftTable
 
@@ -144,7 +143,8 @@ class DmaData:
         order = np.argsort(self.frequency, kind="stable")
         f, sp, lo = self.frequency[order], self.storage[order], self.loss[order]
         if duplicates == "merge" and f.size > 1:
-            f, sp, lo = merge_duplicate_frequencies(f, sp, lo)
+            m = _core.merge_duplicate_frequencies(f, sp, lo)  # geometric means of each run
+            f, sp, lo = m.frequency, m.storage, m.loss
         if shift is None:
             shift = self.shift_factors
         return MasterCurve.from_table(
@@ -157,34 +157,6 @@ class DmaData:
             shift=shift,
             extrapolate=extrapolate,
         )
-
-
-#: Frequencies closer than this (relative) are one frequency (the core's duplicate test).
-_DUPLICATE_RTOL = CORE_LIMITS["frequency_duplicate_rtol"]
-
-
-def merge_duplicate_frequencies(
-    f: NDArray[np.float64], storage: NDArray[np.float64], loss: NDArray[np.float64]
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """Sorted (f, G′, G″) with runs of equal frequencies (relative 1e-9) merged: the run's
-    first frequency and the geometric means of its moduli (the mean in log–log, where the
-    master curve is interpolated). Non-positive moduli are left for the table to refuse."""
-    new = np.empty(f.size, bool)
-    new[0] = True
-    new[1:] = np.abs(np.diff(f)) > _DUPLICATE_RTOL * np.abs(f[1:])
-    if new.all():
-        return f, storage, loss
-    groups = np.cumsum(new) - 1
-    counts = np.bincount(groups)
-
-    def gmean(v: NDArray[np.float64]) -> NDArray[np.float64]:
-        with np.errstate(invalid="ignore", divide="ignore"):
-            out = np.exp(np.bincount(groups, np.log(v)) / counts)
-        # keep a non-positive value visible to the table's check instead of a NaN
-        bad = np.bincount(groups, (v <= 0).astype(float)) > 0
-        return np.where(bad, -1.0, out)
-
-    return f[new], gmean(storage), gmean(loss)
 
 
 @contextmanager

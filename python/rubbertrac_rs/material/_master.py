@@ -381,7 +381,7 @@ class MasterCurve(Immutable):
             unit,
             modulus,
         )  # ω in rad/s, E = 3G
-        args = (g.omega, g.storage, g.loss, bool(extrapolate), tr)
+        args = (g.frequency, g.storage, g.loss, bool(extrapolate), tr)
         kernel = _core.MasterCurveKernel.table(*args, None if s is None else s._kernel)
         return cls._new(kernel, tr, s, "table", bool(extrapolate), (("table", args),))
 

@@ -20,7 +20,9 @@ use rubbertrac_core::Error;
 
 use crate::arrays::{choice, slice1};
 use crate::errors::{to_py, InvalidDataError, InvalidParameterError};
-use rubbertrac_core::material::units::{to_shear_angular as to_shear, FrequencyUnit, ModulusKind};
+use rubbertrac_core::material::units::{
+    merge_duplicate_frequencies as merge, to_shear_angular as to_shear, FrequencyUnit, ModulusKind,
+};
 
 /// A reader's refusal as `InvalidDataError(reason)`; anything else as usual.
 fn reason_only(e: Error) -> PyErr {
@@ -423,15 +425,46 @@ fn shiftlist<'py>(py: Python<'py>, rows: Bound<'py, PyAny>) -> PyResult<Bound<'p
 
 type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
-/// Measured moduli as the master curves hold them (`rubbertrac_core::material::units`).
+/// Moduli over frequency (`rubbertrac_core::material::units`): ω in rad/s and G′, G″ from
+/// [`to_shear_angular`], the data's own units from [`merge_duplicate_frequencies`].
 #[pyclass(frozen, get_all, module = "rubbertrac_rs._core")]
-pub struct ShearTable {
-    /// Angular frequencies, rad/s.
-    omega: Py<PyArray1<f64>>,
-    /// G′, Pa.
+pub struct ModuliTable {
+    /// Frequencies.
+    frequency: Py<PyArray1<f64>>,
+    /// Storage moduli, Pa.
     storage: Py<PyArray1<f64>>,
-    /// G″, Pa.
+    /// Loss moduli, Pa.
     loss: Py<PyArray1<f64>>,
+}
+
+/// (frequency, storage, loss) as slices of one length.
+fn moduli<'a>(
+    frequency: &'a PyReadonlyArray1<'_, f64>,
+    storage: &'a PyReadonlyArray1<'_, f64>,
+    loss: &'a PyReadonlyArray1<'_, f64>,
+) -> PyResult<(&'a [f64], &'a [f64], &'a [f64])> {
+    let (f, s, l) = (slice1("frequency", frequency)?, slice1("storage", storage)?, slice1("loss", loss)?);
+    if s.len() != f.len() || l.len() != f.len() {
+        return Err(InvalidDataError::new_err("frequency, storage and loss need one value per point"));
+    }
+    Ok((f, s, l))
+}
+
+fn moduli_table(py: Python<'_>, (f, s, l): (Vec<f64>, Vec<f64>, Vec<f64>)) -> ModuliTable {
+    let array = |v: Vec<f64>| v.into_pyarray(py).unbind();
+    ModuliTable { frequency: array(f), storage: array(s), loss: array(l) }
+}
+
+/// Sorted (f, storage, loss) with runs of equal frequencies merged (geometric means).
+#[pyfunction]
+fn merge_duplicate_frequencies<'py>(
+    py: Python<'py>,
+    frequency: PyReadonlyArray1<'py, f64>,
+    storage: PyReadonlyArray1<'py, f64>,
+    loss: PyReadonlyArray1<'py, f64>,
+) -> PyResult<ModuliTable> {
+    let (f, s, l) = moduli(&frequency, &storage, &loss)?;
+    Ok(moduli_table(py, merge(f, s, l)))
 }
 
 /// (ω in rad/s, G′, G″) of measured (frequency, storage, loss) in `unit` ("Hz", "rad/s") and
@@ -444,13 +477,11 @@ fn to_shear_angular<'py>(
     loss: PyReadonlyArray1<'py, f64>,
     unit: &Bound<'py, PyAny>,
     modulus: &Bound<'py, PyAny>,
-) -> PyResult<ShearTable> {
+) -> PyResult<ModuliTable> {
     let unit = choice("unit", unit, &FrequencyUnit::NAMES)?;
     let kind = choice("modulus", modulus, &ModulusKind::NAMES)?;
-    let (f, s, l) = (slice1("frequency", &frequency)?, slice1("storage", &storage)?, slice1("loss", &loss)?);
-    let (w, g1, g2) = to_shear(f, s, l, unit, kind);
-    let array = |v: Vec<f64>| v.into_pyarray(py).unbind();
-    Ok(ShearTable { omega: array(w), storage: array(g1), loss: array(g2) })
+    let (f, s, l) = moduli(&frequency, &storage, &loss)?;
+    Ok(moduli_table(py, to_shear(f, s, l, unit, kind)))
 }
 
 /// A table of shift factors from delimited text: (T in °C, log10 a_T) arrays sorted by T.
@@ -474,7 +505,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shiftlist, m)?)?;
     m.add_function(wrap_pyfunction!(shift_table, m)?)?;
     m.add_function(wrap_pyfunction!(to_shear_angular, m)?)?;
-    m.add_class::<ShearTable>()?;
+    m.add_class::<ModuliTable>()?;
+    m.add_function(wrap_pyfunction!(merge_duplicate_frequencies, m)?)?;
     m.add_class::<TextProfile>()?;
     m.add_class::<DmaSpec>()?;
     m.add_class::<DmaTable>()?;

@@ -3,6 +3,8 @@
 
 use std::f64::consts::PI;
 
+use crate::tolerances::FREQUENCY_DUPLICATE_RTOL;
+
 /// Tensile over shear modulus of the compound, E = 3G: rubber is incompressible (Poisson's
 /// ratio ν = 1/2, E = 2(1 + ν)G).
 pub const TENSILE_OVER_SHEAR: f64 = 3.0;
@@ -63,3 +65,43 @@ pub fn to_shear_angular(
     };
     (omega, shear(storage), shear(loss))
 }
+
+/// Sorted (f, G′, G″) with each run of equal frequencies (within a relative
+/// [`FREQUENCY_DUPLICATE_RTOL`], the master curves' duplicate test) merged into one point: the
+/// run's first frequency and the geometric means of its moduli (the mean in log–log, where the
+/// master curve is interpolated). Two overlapping isotherm segments of an exported master
+/// curve give such runs. A run holding a modulus ≤ 0 gets −1, for the table's own check to
+/// refuse it with its message.
+pub fn merge_duplicate_frequencies(
+    f: &[f64],
+    storage: &[f64],
+    loss: &[f64],
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut out = (Vec::new(), Vec::new(), Vec::new());
+    let mut start = 0;
+    while start < f.len() {
+        let mut end = start + 1;
+        while end < f.len() && (f[end] - f[end - 1]).abs() <= FREQUENCY_DUPLICATE_RTOL * f[end].abs() {
+            end += 1;
+        }
+        let gmean = |v: &[f64]| {
+            let run = &v[start..end];
+            if run.iter().any(|&x| x <= 0.0) {
+                -1.0
+            } else if run.len() == 1 {
+                run[0]
+            } else {
+                (run.iter().map(|x| x.ln()).sum::<f64>() / run.len() as f64).exp()
+            }
+        };
+        out.0.push(f[start]);
+        out.1.push(gmean(storage));
+        out.2.push(gmean(loss));
+        start = end;
+    }
+    out
+}
+
+#[cfg(test)]
+#[path = "tests/units.rs"]
+mod tests;
