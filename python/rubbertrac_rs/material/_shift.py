@@ -16,12 +16,12 @@ from numpy.typing import ArrayLike, NDArray
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
-from rubbertrac_rs._validation import as_float_array, finite, real
+from rubbertrac_rs._validation import CORE_LIMITS, as_float_array, finite, real
 
 __all__ = ["WLF", "Arrhenius", "ShiftTable", "ShiftFit", "GAS_CONSTANT"]
 
 #: Molar gas constant R in J/(mol K) (exact in the 2019 SI), as used by :class:`Arrhenius`.
-GAS_CONSTANT = 8.31446261815324
+GAS_CONSTANT: float = CORE_LIMITS["gas_constant"]
 
 
 def as_points(name: str, value: ArrayLike) -> NDArray[np.float64]:

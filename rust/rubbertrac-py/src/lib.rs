@@ -85,6 +85,7 @@ fn limits() -> Vec<(&'static str, f64)> {
         ("zero_celsius_kelvin", rubbertrac_core::material::shift::ZERO_CELSIUS_IN_KELVIN),
         ("general_pm_cover_rtol", t::GENERAL_PM_COVER_RTOL),
         ("frequency_duplicate_rtol", t::FREQUENCY_DUPLICATE_RTOL),
+        ("gas_constant", rubbertrac_core::material::shift::GAS_CONSTANT),
     ]
 }
 
