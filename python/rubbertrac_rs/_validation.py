@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import math
 import numbers
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
@@ -142,3 +143,19 @@ def positive_int(name: str, value: Any, *, minimum: int = 1, maximum: int = 2**6
     if v > maximum:
         raise InvalidParameterError(f"{name} must be <= {maximum}, got {v}")
     return v
+
+
+def broadcast(
+    named: Sequence[tuple[str, ArrayLike]],
+) -> tuple[list[NDArray[np.float64]], tuple[int, ...]]:
+    """The arrays of ``named`` as float64 (each its own shape) and their broadcast shape;
+    InvalidDataError naming them all and their shapes when they do not broadcast."""
+    arrays = [as_float_array(n, a, allow_empty=True).reshape(np.shape(a)) for n, a in named]
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays))
+    except ValueError:
+        raise InvalidDataError(
+            f"{', '.join(n for n, _ in named[:-1])} and {named[-1][0]} of shapes "
+            f"{', '.join(str(a.shape) for a in arrays)} do not broadcast together"
+        ) from None
+    return arrays, shape

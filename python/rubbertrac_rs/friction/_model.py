@@ -21,7 +21,7 @@ from rubbertrac_rs._readings import (
     TIRE_MIN_SLIDING_VELOCITY,
     TIRE_PRESSURE_DECADES,
 )
-from rubbertrac_rs._validation import as_float_array, finite, positive, real
+from rubbertrac_rs._validation import as_float_array, broadcast, finite, positive, real
 from rubbertrac_rs._warnings import DescriptorWarning
 from rubbertrac_rs.contact._gw import HeightDistribution
 from rubbertrac_rs.friction._thermal import FlashTemperature
@@ -390,14 +390,7 @@ class FrictionModel(Immutable):
             did not converge.
         """
         named = (("pressure", pressure), ("velocity", velocity), ("temperature", temperature))
-        arrays = [as_float_array(n, a, allow_empty=True).reshape(np.shape(a)) for n, a in named]
-        try:
-            shape = np.broadcast_shapes(*(a.shape for a in arrays))
-        except ValueError:
-            raise InvalidDataError(
-                "pressure, velocity and temperature of shapes "
-                f"{', '.join(str(a.shape) for a in arrays)} do not broadcast together"
-            ) from None
+        arrays, shape = broadcast(named)
         size = math.prod(shape)
         if size == 0:
             # nothing to compute, but the other operands are still checked

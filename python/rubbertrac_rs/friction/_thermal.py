@@ -8,10 +8,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from rubbertrac_rs import _core
-from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
+from rubbertrac_rs._core import InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import DEFAULT_THERMAL_CONTACT_LENGTH, DEFAULT_THERMAL_HEAT_AREA
-from rubbertrac_rs._validation import as_float_array
+from rubbertrac_rs._validation import broadcast
 
 __all__ = ["FlashTemperature"]
 
@@ -242,8 +242,7 @@ class FlashTemperature(Immutable):
     @property
     def effusivities(self) -> tuple[float, float]:
         """(e_rubber, e_road) = √(k ρc) of each body, W s^½/(m² K)."""
-        (kr, cr), (ks, cs) = self._kernel.bodies()
-        return float(np.sqrt(kr * cr)), float(np.sqrt(ks * cs))
+        return self._kernel.effusivities()
 
     @property
     def road_properties(self) -> tuple[float, float]:
@@ -251,14 +250,7 @@ class FlashTemperature(Immutable):
         return self._kernel.bodies()[1]
 
     def _broadcast(self, named: list[tuple[str, ArrayLike]]) -> tuple[list[Any], tuple[int, ...]]:
-        arrays = [as_float_array(n, a, allow_empty=True).reshape(np.shape(a)) for n, a in named]
-        try:
-            shape = np.broadcast_shapes(*(a.shape for a in arrays))
-        except ValueError:
-            raise InvalidDataError(
-                f"{', '.join(n for n, _ in named)} of shapes "
-                f"{', '.join(str(a.shape) for a in arrays)} do not broadcast together"
-            ) from None
+        arrays, shape = broadcast(named)
         flat = [np.ascontiguousarray(np.broadcast_to(a, shape)).reshape(-1) for a in arrays]
         return flat, shape
 

@@ -222,6 +222,11 @@ impl FlashKernel {
         let (r, s) = (self.inner.rubber, self.inner.road);
         ((r.conductivity, r.heat_capacity), (s.conductivity, s.heat_capacity))
     }
+
+    /// (rubber, road) effusivities e = √(k ρc), W s^½/(m² K).
+    fn effusivities(&self) -> (f64, f64) {
+        (self.inner.rubber.effusivity(), self.inner.road.effusivity())
+    }
 }
 
 /// A compound on a track, ready to evaluate friction maps (Eqs. 10–17).
