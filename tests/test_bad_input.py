@@ -2340,6 +2340,7 @@ CORE_SCALAR_CASES: dict[str, Callable[[], Any]] = {
     "merge_duplicate_frequencies-lengths": lambda: _core.merge_duplicate_frequencies(
         np.ones(3), np.ones(2), np.ones(3)
     ),
+    "summit_window-one-sample": lambda: _core.summit_window(1e-4, 1e-4, 100, True),
     "length_unit-not-a-string": lambda: _core.length_unit(1.0),
     "to_metres-not-an-array": lambda: _core.to_metres("mm", 1e-3),
     "dma_table-data-and-rows": lambda: _core.dma_table(_core.DmaSpec(), data=b"", rows=[]),

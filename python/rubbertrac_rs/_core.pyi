@@ -787,3 +787,6 @@ def to_shear_angular(
 def merge_duplicate_frequencies(
     frequency: NDArray[np.float64], storage: NDArray[np.float64], loss: NDArray[np.float64]
 ) -> ModuliTable: ...
+
+# surface: the summit window of a track in samples (rubbertrac_core::surface::summits::track_window)
+def summit_window(dx: float, window: float, cols: int, given: bool) -> int: ...

@@ -15,7 +15,14 @@ from rubbertrac_rs import _core
 from rubbertrac_rs._core import InsufficientDataError, InvalidDataError, InvalidParameterError
 from rubbertrac_rs._immutable import Immutable
 from rubbertrac_rs._readings import FRICTION_DESCRIPTORS, SUMMIT_WINDOW_DESCRIPTORS
-from rubbertrac_rs._validation import as_float_array, as_profiles, finite, positive, positive_int
+from rubbertrac_rs._validation import (
+    as_float_array,
+    as_profiles,
+    finite,
+    positive,
+    positive_int,
+    real,
+)
 from rubbertrac_rs.surface._distribution import (
     HeightStatistics,
     Summits,
@@ -311,7 +318,9 @@ class Track(Immutable):
                 f"detrend must be 'mean', 'linear', 'polynomial', 'plane' or None, got {detrend!r}"
             )
         z, step = _heights_and_step(scan, dx)
-        given_window = None if summit_window is None else positive("summit_window", summit_window)
+        given_window = None if summit_window is None else real("summit_window", summit_window)
+        if given_window is not None:  # the caller's window checked before any work
+            _core.summit_window(step, given_window, z.shape[-1], True)
         if detrend is not None:
             z = _detrend(z, detrend, degree)
         spikes: Despiked | None = None
@@ -341,22 +350,7 @@ class Track(Immutable):
         paper = fit if model == "eq8" else fit_self_affine(hdc, lag_range=lag_range, model="eq8")
         window_fit = paper if SUMMIT_WINDOW_DESCRIPTORS == "eq8" else fit
         window = window_fit.xi_par if given_window is None else given_window
-        length = n * step
-        if round(window / step) > n:
-            raise InsufficientDataError(
-                f"z: the summit window ξ∥ = {window:.6g} m is longer than a profile "
-                f"({n} points, {length:.6g} m); measure a longer profile or pass summit_window"
-            )
-        if round(window / step) < 2:
-            if summit_window is not None:
-                raise InvalidParameterError(
-                    f"summit_window must span at least 2 samples (dx = {step:.6g} m), "
-                    f"got {window:.6g} m"
-                )
-            raise InsufficientDataError(
-                f"z: the summit window ξ∥ = {window:.6g} m is shorter than 2 samples "
-                f"(dx = {step:.6g} m); pass summit_window"
-            )
+        _core.summit_window(step, window, n, given_window is not None)
         peaks = summits(z, step, window)
         track = cls.__new__(cls)
         track._fill(

@@ -69,6 +69,52 @@ pub fn window_samples(dx: f64, window: f64, cols: usize) -> Result<usize> {
     Ok(w as usize)
 }
 
+/// The summit window of a track in samples, `round(window / dx)`, for profiles of `cols`
+/// points: `given` when the caller chose it (`summit_window=`), else it is the data's ξ∥ and a
+/// window that does not fit is a shortcoming of the data, not of an argument.
+///
+/// # Errors
+/// `dx` (or a given window) not finite and > 0; [`Error::InsufficientData`] for a window
+/// longer than a profile, or a window of the data shorter than 2 samples;
+/// [`Error::InvalidParameter`] for a given window shorter than 2 samples.
+pub fn track_window(dx: f64, window: f64, cols: usize, given: bool) -> Result<usize> {
+    use crate::io::tokens::format_g;
+    let dx = check_positive("dx", dx)?;
+    if given {
+        check_positive("summit_window", window)?;
+    }
+    let w = (window / dx).round();
+    if w > cols as f64 {
+        return Err(Error::insufficient(
+            "z",
+            format!(
+                "the summit window ξ∥ = {} m is longer than a profile ({cols} points, {} m); measure a \
+                 longer profile or pass summit_window",
+                format_g(window, 6),
+                format_g(cols as f64 * dx, 6)
+            ),
+        ));
+    }
+    if w < 2.0 || w.is_nan() {
+        if given {
+            return Err(Error::parameter(
+                "summit_window",
+                format!("{} m (dx = {} m)", format_g(window, 6), format_g(dx, 6)),
+                "at least 2 samples long",
+            ));
+        }
+        return Err(Error::insufficient(
+            "z",
+            format!(
+                "the summit window ξ∥ = {} m is shorter than 2 samples (dx = {} m); pass summit_window",
+                format_g(window, 6),
+                format_g(dx, 6)
+            ),
+        ));
+    }
+    Ok(w as usize)
+}
+
 /// Maximum of the finite values of one window, or `None` when fewer than the required fraction
 /// of its samples are finite.
 fn window_max(c: &[f64]) -> Option<f64> {

@@ -107,7 +107,15 @@ fn summits(py: Python<'_>, z: PyReadonlyArrayDyn<'_, f64>, dx: f64, window: f64)
     })
 }
 
+/// The summit window of a track in samples (`summits::track_window`): `given` when the caller
+/// chose it, else it is the data's ξ∥.
+#[pyfunction]
+fn summit_window(dx: f64, window: f64, cols: usize, given: bool) -> PyResult<usize> {
+    core_summits::track_window(dx, window, cols, given).map_err(to_py)
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(summit_window, m)?)?;
     m.add_class::<HeightMoments>()?;
     m.add_class::<HeightHistogram>()?;
     m.add_class::<SummitsResult>()?;

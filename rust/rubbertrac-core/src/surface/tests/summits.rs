@@ -29,3 +29,13 @@ fn bad_windows_are_errors() {
     assert!(summits(p, 1.0, 6.0).is_err(), "one window only");
     assert!(summits(p, 1.0, 5.0).is_ok());
 }
+
+#[test]
+fn a_track_window_that_does_not_fit_is_the_data_s_or_the_caller_s_fault() {
+    assert_eq!(track_window(1e-4, 5e-3, 1000, false), Ok(50));
+    assert!(matches!(track_window(1e-4, 1.0, 1000, false), Err(Error::InsufficientData { .. })));
+    assert!(matches!(track_window(1e-4, 1.0, 1000, true), Err(Error::InsufficientData { .. })));
+    assert!(matches!(track_window(1e-4, 1e-4, 1000, false), Err(Error::InsufficientData { .. })));
+    assert!(matches!(track_window(1e-4, 1e-4, 1000, true), Err(Error::InvalidParameter { .. })));
+    assert!(matches!(track_window(1e-4, 0.0, 1000, true), Err(Error::InvalidParameter { .. })));
+}
