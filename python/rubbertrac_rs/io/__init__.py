@@ -29,9 +29,8 @@ not format problems, and callers already know how to handle them.
 
 from __future__ import annotations
 
-from rubbertrac_rs import _core
 from rubbertrac_rs.io._load import load_scan, save_scan
-from rubbertrac_rs.io._scan import Scan, ScanFormatError
+from rubbertrac_rs.io._scan import READER_CONSTANTS, Scan, ScanFormatError
 from rubbertrac_rs.io._text import X_UNIFORM_RTOL as X_UNIFORM_RTOL
 from rubbertrac_rs.io._units import ASSUMED_METRES_WARN_STD as ASSUMED_METRES_WARN_STD
 from rubbertrac_rs.io._units import LENGTH_UNITS as LENGTH_UNITS
@@ -42,7 +41,7 @@ from rubbertrac_rs.io._x3p import _PNGError as _PNGError
 #: Tokens read as a dropout (NaN) in text, compared case-insensitively after stripping blanks
 #: (the core's list: ``NaN`` as CAPTIF writes it, and what spreadsheets, loggers and
 #: profilometer software write for a missing value).
-NAN_TOKENS: frozenset[str] = frozenset(_core.reader_constants()["nan_tokens"])
+NAN_TOKENS: frozenset[str] = frozenset(READER_CONSTANTS["nan_tokens"])
 
 # The constants are public (documented, used by tests) but, as before, not in __all__.
 __all__ = ["Scan", "ScanFormatError", "load_scan", "save_scan"]

@@ -14,10 +14,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError, InvalidParameterError
 from rubbertrac_rs._validation import as_profiles, positive
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__)) + os.sep
+
+#: The core's constants of the readers (dropout tokens, length units, tolerances), read once.
+READER_CONSTANTS: dict[str, Any] = _core.reader_constants()
 
 
 class ScanFormatError(InvalidDataError):

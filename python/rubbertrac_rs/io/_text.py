@@ -13,14 +13,14 @@ from pathlib import Path
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError
-from rubbertrac_rs.io._scan import Options, Scan, agree, fail, finish_z
+from rubbertrac_rs.io._scan import READER_CONSTANTS, Options, Scan, agree, fail, finish_z
 from rubbertrac_rs.io._units import warn_if_not_metres
 
 #: Allowed deviation of an x column from a uniform grid, as a fraction of the step, on top of
 #: half the print resolution of each printed value (the core's ``X_UNIFORM_RTOL``: half the
 #: last printed digit is the largest rounding error of a correctly printed uniform grid, 1 %
 #: of a step is jitter below anything C_z or a PSD can resolve).
-X_UNIFORM_RTOL: float = _core.reader_constants()["x_uniform_rtol"]
+X_UNIFORM_RTOL: float = READER_CONSTANTS["x_uniform_rtol"]
 
 
 def read_text(path: str, data: bytes, opts: Options) -> Scan:

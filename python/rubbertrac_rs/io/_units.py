@@ -10,16 +10,14 @@ from numpy.typing import NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidParameterError
-from rubbertrac_rs.io._scan import fail, warn
-
-_CONSTANTS = _core.reader_constants()
+from rubbertrac_rs.io._scan import READER_CONSTANTS, fail, warn
 
 #: Length units understood in column names, headers and ``length_unit=``, in metres.
-LENGTH_UNITS: dict[str, float] = dict(_CONSTANTS["length_units"])
+LENGTH_UNITS: dict[str, float] = dict(READER_CONSTANTS["length_units"])
 
 #: Warn when heights taken as metres (no unit found or given) have a standard deviation above
 #: this: no road texture is 10 cm rms, so the file is probably in mm or µm.
-ASSUMED_METRES_WARN_STD: float = _CONSTANTS["assumed_metres_warn_std"]
+ASSUMED_METRES_WARN_STD: float = READER_CONSTANTS["assumed_metres_warn_std"]
 
 
 def unit_factor(unit: str, path: str) -> float:

@@ -15,10 +15,10 @@ from numpy.typing import NDArray
 
 from rubbertrac_rs import _core
 from rubbertrac_rs._core import InvalidDataError
-from rubbertrac_rs.io._scan import Options, Scan, agree, fail, finish_z, warn
+from rubbertrac_rs.io._scan import READER_CONSTANTS, Options, Scan, agree, fail, finish_z, warn
 
 #: Mask colour of unannotated pixels in x3ptools when main.xml names none.
-X3PTOOLS_DEFAULT_BACKGROUND: str = _core.reader_constants()["x3ptools_default_background"]
+X3PTOOLS_DEFAULT_BACKGROUND: str = READER_CONSTANTS["x3ptools_default_background"]
 
 
 class _PNGError(ValueError):

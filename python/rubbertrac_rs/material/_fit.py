@@ -117,6 +117,20 @@ class IsothermFit:
     merged: NDArray[np.int64]
 
 
+def shear_moduli(
+    frequency: Any, storage: Any, loss: Any, unit: FrequencyUnit, modulus: ModulusKind
+) -> _core.ModuliTable:
+    """Measured (frequency, storage, loss) as the master curves hold them: ω in rad/s and the
+    shear moduli (E = 3G), by the core's material::units."""
+    return _core.to_shear_angular(
+        as_float_array("frequency", frequency, ndim=(1,)),
+        as_float_array("storage", storage, ndim=(1,)),
+        as_float_array("loss", loss, ndim=(1,)),
+        unit,
+        modulus,
+    )
+
+
 def fit_prony(
     cls: type[MasterCurve],
     frequency: Any,
@@ -234,13 +248,7 @@ def from_isotherms(
         )
     ]
     merge = None if merge_decades is None else finite("merge_decades", merge_decades)
-    g = _core.to_shear_angular(
-        as_float_array("frequency", frequency, ndim=(1,)),
-        as_float_array("storage", storage, ndim=(1,)),
-        as_float_array("loss", loss, ndim=(1,)),
-        unit,
-        modulus,
-    )  # ω in rad/s, E = 3G
+    g = shear_moduli(frequency, storage, loss, unit, modulus)
     t = as_float_array("temperature", temperature, ndim=(1,))
     r = _core.shift_isotherms(
         g.frequency,

@@ -374,13 +374,7 @@ class MasterCurve(Immutable):
             raise InvalidParameterError(f"extrapolate must be True or False, got {extrapolate!r}")
         tr = finite("t_ref", t_ref)
         s = as_shift(shift)
-        g = _core.to_shear_angular(
-            as_float_array("frequency", frequency, ndim=(1,)),
-            as_float_array("storage", storage, ndim=(1,)),
-            as_float_array("loss", loss, ndim=(1,)),
-            unit,
-            modulus,
-        )  # ω in rad/s, E = 3G
+        g = _fit.shear_moduli(frequency, storage, loss, unit, modulus)  # ω in rad/s, E = 3G
         args = (g.frequency, g.storage, g.loss, bool(extrapolate), tr)
         kernel = _core.MasterCurveKernel.table(*args, None if s is None else s._kernel)
         return cls._new(kernel, tr, s, "table", bool(extrapolate), (("table", args),))

@@ -369,11 +369,10 @@ fn cells(rows: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<String>>> {
         let mut cells = Vec::new();
         for c in row?.try_iter()? {
             let c = c?;
-            let is_number = !c.is_instance_of::<PyString>() && c.extract::<f64>().is_ok();
-            cells.push(if is_number {
-                tokens::float_repr(c.extract::<f64>()?)
-            } else {
-                c.str()?.to_string()
+            let number = if c.is_instance_of::<PyString>() { None } else { c.extract::<f64>().ok() };
+            cells.push(match number {
+                Some(v) => tokens::float_repr(v),
+                None => c.str()?.to_string(),
             });
         }
         out.push(cells);

@@ -60,9 +60,8 @@ fn hat_basis(v: &[f64], nodes: &[f64]) -> Vec<f64> {
     out
 }
 
-fn condition(m: &DMatrix<f64>) -> f64 {
-    let s = m.clone().svd(false, false).singular_values;
-    s.max() / s.min()
+fn condition(svd: &nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>) -> f64 {
+    svd.singular_values.max() / svd.singular_values.min()
 }
 
 /// s² (1 for absolute uncertainties, else the residual variance) times (XᵀX)⁻¹.
@@ -160,18 +159,15 @@ pub fn calibrate(
     let u = DMatrix::from_fn(n, 1 + k, |i, j| xs[(i, j)] / norms[j]);
     let absolute = sigma.is_some();
     let (coef, at_bound, cov) = if basis.is_none() {
-        if condition(&u) > CALIBRATE_MAX_COND {
+        let svd = u.svd(true, true); // one decomposition: the condition, then the solution
+        if condition(&svd) > CALIBRATE_MAX_COND {
             return Err(Error::insufficient(
                 "mu",
                 "hysteresis and adhesion terms are proportional over these points; measure over a \
                  wider range of velocity or pressure to separate b and tau_s",
             ));
         }
-        let cu = u
-            .clone()
-            .svd(true, true)
-            .solve(&ys, 0.0)
-            .map_err(|e| Error::NoConvergence { method: "SVD", reason: e.into() })?;
+        let cu = svd.solve(&ys, 0.0).map_err(|e| Error::NoConvergence { method: "SVD", reason: e.into() })?;
         let (b, tau) = (cu[0] / norms[0], cu[1] / norms[1]);
         if tau < 0.0 {
             let x0 = xs.column(0);
@@ -195,7 +191,7 @@ pub fn calibrate(
         let mut cov = DMatrix::zeros(k + 1, k + 1);
         if coef[0] > 0.0 {
             let xa = xs.select_columns(&free);
-            if condition(&xa) > CALIBRATE_LAW_MAX_COND {
+            if condition(&xa.clone().svd(false, false)) > CALIBRATE_LAW_MAX_COND {
                 return Err(Error::insufficient(
                     "mu",
                     "b and the node values of tau_s are not separated by these points",
@@ -218,8 +214,8 @@ pub fn calibrate(
             "> 0 (else the hysteresis term cannot explain the data)",
         ));
     }
-    let c = DVector::from_vec(coef.clone());
-    let residuals: Vec<f64> = (0..n).map(|i| mu[i] - (x.row(i) * &c)[0]).collect();
+    let fit = &x * DVector::from_column_slice(&coef);
+    let residuals: Vec<f64> = (0..n).map(|i| mu[i] - fit[i]).collect();
     let rms = (residuals.iter().map(|r| r * r).sum::<f64>() / n as f64).sqrt();
     Ok(Calibrated {
         b: coef[0],

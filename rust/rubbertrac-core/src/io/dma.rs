@@ -154,8 +154,7 @@ fn is_number(cell: &str) -> bool {
     tokens::parse_float(&s.replace(',', ".")).is_some()
 }
 
-static DECIMAL_COMMA: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r"^\s*-?\d+,\d+([eE][-+]?\d+)?\s*$").expect("static pattern"));
+static DECIMAL_COMMA: LazyLock<Regex> = LazyLock::new(|| super::pattern(r"^\s*-?\d+,\d+([eE][-+]?\d+)?\s*$"));
 
 /// The rows of a DMA text file (blank lines and `#` comments dropped, cells stripped) and
 /// whether its numbers have decimal commas. The delimiter is `delimiter`, else `;`, tab or
@@ -530,9 +529,8 @@ pub struct ShiftList {
 }
 
 static REF_TEMPERATURE: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r"(-?\d+(?:\.\d+)?)\s*°?\s*([CK])?").expect("static pattern"));
-static WLF_CONSTANT: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r":\s*(-?\d+(?:\.\d+)?)").expect("static pattern"));
+    LazyLock::new(|| super::pattern(r"(-?\d+(?:\.\d+)?)\s*°?\s*([CK])?"));
+static WLF_CONSTANT: LazyLock<Regex> = LazyLock::new(|| super::pattern(r":\s*(-?\d+(?:\.\d+)?)"));
 
 /// The reference temperature, WLF constants and shift factors of an EPLEXOR `Shiftlist`
 /// sheet's cells (strings; numbers as Python's `repr`).

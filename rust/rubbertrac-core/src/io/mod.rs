@@ -22,6 +22,13 @@ pub mod x3p;
 
 pub use png::{decode_png, DecodedImage, MAX_PNG_PIXELS};
 
+/// A regular expression of this module's source, compiled once on first use (each in a
+/// `LazyLock`). The patterns are constants and the unit tests compile every one of them
+/// (`every_pattern_compiles` in each module's tests), so the `expect` is not reachable by input.
+pub(crate) fn pattern(re: &str) -> regex::Regex {
+    regex::Regex::new(re).expect("a constant pattern, compiled by the tests")
+}
+
 /// Largest member of a zip archive (an x3p file) a reader extracts: 4 GiB, a grid of 2²⁹
 /// doubles, beyond any scan a profilometer writes.
 pub const MAX_MEMBER_BYTES: u64 = 1 << 32;

@@ -33,9 +33,7 @@ fn fail(reason: impl Into<String>) -> Error {
     Error::data("text", reason)
 }
 
-fn regex(pattern: &str) -> Regex {
-    Regex::new(pattern).expect("static pattern")
-}
+use super::pattern as regex;
 
 // Python's \w for text is a letter, a number or `_` ([\p{L}\p{N}_]; Rust's \w has marks but not
 // the numbers ² or ½): the patterns below spell it out, and \b as a boundary against it (the
@@ -191,25 +189,26 @@ pub fn data_start(
     dc: bool,
     skip: usize,
 ) -> Result<(usize, usize)> {
-    let entries: Vec<(usize, &str)> =
-        body.iter().enumerate().filter(|(_, l)| entry(l)).map(|(i, l)| (i, clean(l, delim))).collect();
+    // lazily: the entries up to the start (and one beyond) are all the search reads
+    let mut it =
+        body.iter().enumerate().filter(|(_, l)| entry(l)).map(|(i, l)| (i, clean(l, delim))).peekable();
     let can_start = |f: &[&str]| data_row(f, nan, dc) && f.iter().any(|s| !s.is_empty());
+    let mut entries: Vec<(usize, &str)> = Vec::new();
     let mut start = None;
-    for (k, &(_, line)) in entries.iter().enumerate() {
-        let f = split(line, delim);
+    while let Some(cur) = it.next() {
+        entries.push(cur);
+        let f = split(cur.1, delim);
         if can_start(&f) {
-            match entries.get(k + 1) {
-                None => {
-                    start = Some(k);
-                    break;
-                }
+            let starts = match it.peek() {
+                None => true,
                 Some(&(_, next)) => {
                     let f2 = split(next, delim);
-                    if f2.len() == f.len() && data_row(&f2, nan, dc) {
-                        start = Some(k);
-                        break;
-                    }
+                    f2.len() == f.len() && data_row(&f2, nan, dc)
                 }
+            };
+            if starts {
+                start = Some(entries.len() - 1);
+                break;
             }
         }
     }
@@ -493,7 +492,7 @@ pub fn spacing_from_header(
                 })?,
                 u,
             ),
-            None => length_unit.map_or((1.0, "m (assumed)".to_string()), |(u, f)| (f, u.to_string())),
+            None => assumed_unit(length_unit),
         };
         let dx = to_metres(f)(v);
         if dx > 0.0 && dx.is_finite() {
@@ -561,12 +560,11 @@ pub fn uniform_x(x: &[f64], q: &[f64], linenos: &[usize], unit: &str, factor: f6
     let sxy = compensated_sum(x.iter().enumerate().map(|(i, &xi)| (i as f64 - im) * (xi - xm)));
     let sxx = compensated_sum((0..n).map(|i| (i as f64 - im) * (i as f64 - im)));
     let slope = sxy / sxx;
-    let resid = |i: usize| x[i] - (xm + slope * (i as f64 - im));
-    let tol = |i: usize| 0.5 * q[i] + X_UNIFORM_RTOL * slope.abs();
-    let excess = |i: usize| resid(i).abs() - tol(i);
+    let dev: Vec<f64> = (0..n).map(|i| (x[i] - (xm + slope * (i as f64 - im))).abs()).collect();
+    let excess: Vec<f64> = (0..n).map(|i| dev[i] - (0.5 * q[i] + X_UNIFORM_RTOL * slope.abs())).collect();
     // the first of the worst points, as numpy's argmax
-    let worst = (1..n).fold(0, |w, i| if excess(i) > excess(w) { i } else { w });
-    if slope == 0.0 || resid(worst).abs() > tol(worst) {
+    let worst = (1..n).fold(0, |w, i| if excess[i] > excess[w] { i } else { w });
+    if slope == 0.0 || excess[worst] > 0.0 {
         let steps = x.windows(2).map(|w| w[1] - w[0]);
         let lo = steps.clone().fold(f64::INFINITY, f64::min);
         let hi = steps.clone().fold(f64::NEG_INFINITY, f64::max);
@@ -583,11 +581,11 @@ pub fn uniform_x(x: &[f64], q: &[f64], linenos: &[usize], unit: &str, factor: f6
             format_g(hi * s, 6),
             format_g(median * s, 6),
             linenos[worst],
-            format_g(resid(worst).abs() * s, 3),
+            format_g(dev[worst] * s, 3),
             format_g(100.0 * X_UNIFORM_RTOL, 6),
         )));
     }
-    let max_deviation = (0..n).map(|i| resid(i).abs()).fold(0.0, f64::max);
+    let max_deviation = dev.iter().copied().fold(0.0, f64::max);
     let x0 = xm - slope * im;
     Ok(if slope < 0.0 {
         UniformX { dx: -slope, x0: x0 + slope * (n - 1) as f64, max_deviation, reversed: true }
@@ -673,6 +671,12 @@ pub struct TextProfile {
     pub x_unit: Option<String>,
 }
 
+/// (metres per unit, unit name) where the file states no unit: `length_unit=`, else metres
+/// (assumed).
+fn assumed_unit(length_unit: Option<(&str, f64)>) -> (f64, String) {
+    length_unit.map_or((1.0, "m (assumed)".to_string()), |(u, f)| (f, u.to_string()))
+}
+
 fn column_unit(name: Option<&str>, length_unit: Option<(&str, f64)>) -> Result<(f64, String)> {
     if let Some(name) = name {
         if let (Some(stated), _) = name_unit(name) {
@@ -692,7 +696,7 @@ fn column_unit(name: Option<&str>, length_unit: Option<(&str, f64)>) -> Result<(
             return Ok((f, stated));
         }
     }
-    Ok(length_unit.map_or((1.0, "m (assumed)".to_string()), |(u, f)| (f, u.to_string())))
+    Ok(assumed_unit(length_unit))
 }
 
 /// Whether the file is binary: a NUL byte, or more than 1 % control characters (other than

@@ -114,9 +114,8 @@ pub fn parse_float(tok: &str) -> Option<f64> {
     }
 }
 
-static DECIMAL_DIGIT: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"^\p{Nd}$").expect("static pattern"));
-static NOT_PRINTABLE: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r"^[\p{C}\p{Z}]$").expect("static pattern"));
+static DECIMAL_DIGIT: LazyLock<Regex> = LazyLock::new(|| super::pattern(r"^\p{Nd}$"));
+static NOT_PRINTABLE: LazyLock<Regex> = LazyLock::new(|| super::pattern(r"^[\p{C}\p{Z}]$"));
 
 fn is_char(re: &Regex, c: char) -> bool {
     re.is_match(c.encode_utf8(&mut [0; 4]))

@@ -57,11 +57,10 @@ pub fn to_metres(factor: f64) -> impl Fn(f64) -> f64 + Copy {
 }
 
 static IN_BRACKETS: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r"[\(\[\{]\s*([^\)\]\}]*?)\s*[\)\]\}]").expect("static pattern"));
-static AFTER_SLASH: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r"/\s*([^\s/]+)\s*$").expect("static pattern"));
-static LIST_SEPARATOR: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"[,;\s]+").expect("static pattern"));
-static WORD_SEPARATOR: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"[\s_]+").expect("static pattern"));
+    LazyLock::new(|| super::pattern(r"[\(\[\{]\s*([^\)\]\}]*?)\s*[\)\]\}]"));
+static AFTER_SLASH: LazyLock<Regex> = LazyLock::new(|| super::pattern(r"/\s*([^\s/]+)\s*$"));
+static LIST_SEPARATOR: LazyLock<Regex> = LazyLock::new(|| super::pattern(r"[,;\s]+"));
+static WORD_SEPARATOR: LazyLock<Regex> = LazyLock::new(|| super::pattern(r"[\s_]+"));
 
 /// (unit or None, the name without it) of a column name such as `"Depth (mm)"`, `"x [um]"`,
 /// `"z/µm"` or `"height_mm"`. An unknown bracketed unit is returned as is; the reader refuses
@@ -97,4 +96,20 @@ pub fn name_unit(name: &str) -> (Option<String>, String) {
         return (Some(words[n - 1].to_string()), words[..n - 2].join(" "));
     }
     (None, strip(name).to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_pattern_compiles() {
+        for p in [&IN_BRACKETS, &AFTER_SLASH, &LIST_SEPARATOR, &WORD_SEPARATOR] {
+            LazyLock::force(p);
+        }
+        assert_eq!(name_unit("Depth (mm)"), (Some("mm".to_string()), "Depth".to_string()));
+        assert_eq!(name_unit("z/µm").0.as_deref(), Some("µm"));
+        assert_eq!(name_unit("height_mm").0.as_deref(), Some("mm"));
+        assert_eq!(name_unit("x in um").0.as_deref(), Some("um"));
+    }
 }

@@ -526,7 +526,10 @@ pub fn read(data: &[u8], opts: &X3pOptions) -> Result<X3pGrid> {
             })?;
             let pdl = text(child(Some(link), "PointDataLink"))
                 .ok_or_else(|| fail("Record3/DataLink has no PointDataLink"))?;
-            let (member, blob) = arc.linked(pdl, n.checked_mul(width))?;
+            let bytes = n
+                .checked_mul(width)
+                .ok_or_else(|| fail(format!("SizeX·SizeY = {n} points of {width} bytes overflow")))?;
+            let (member, blob) = arc.linked(pdl, Some(bytes))?;
             arc.check_md5(&member, &blob, text(child(Some(link), "MD5ChecksumPointData")));
             if let Some(vpl) = text(child(Some(link), "ValidPointsLink")) {
                 let (vmember, bits) = arc.linked(vpl, Some(n.div_ceil(8)))?;

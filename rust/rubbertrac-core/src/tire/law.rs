@@ -82,33 +82,32 @@ pub fn check_pressures(name: &'static str, p: &[f64], p_m: f64) -> Result<()> {
     Ok(())
 }
 
-/// The nodes of a law up to p_m and no further: those below p_m (1 − 1e-12) and p_m itself,
-/// with μ at p_m interpolated in log–log (the last value beyond the last node) when `mu` is
-/// given.
-fn end_at_p_m(p: &[f64], mu: Option<&[f64]>, p_m: f64) -> (Vec<f64>, Option<Vec<f64>>) {
+/// The nodes of a law up to p_m and no further: those below p_m (1 − 1e-12) and p_m itself
+/// (unchanged when the last node is p_m already); the count kept of the nodes given.
+fn end_at_p_m(p: &[f64], p_m: f64) -> (Vec<f64>, usize) {
     let below = p.iter().take_while(|&&x| x < p_m * (1.0 - 1e-12)).count();
     if below == p.len() && (p[below - 1] - p_m).abs() <= 1e-12 * p_m {
-        return (p.to_vec(), mu.map(<[f64]>::to_vec));
+        return (p.to_vec(), below);
     }
     let mut q = p[..below].to_vec();
     q.push(p_m);
-    let m = mu.map(|mu| {
-        let (lp, lm): (Vec<f64>, Vec<f64>) = p.iter().zip(mu).map(|(p, m)| (p.ln(), m.ln())).unzip();
-        let x = p_m.ln();
-        let j = lp.partition_point(|&l| l <= x);
-        let at = if j == 0 {
-            lm[0]
-        } else if j == lp.len() {
-            lm[lp.len() - 1]
-        } else {
-            // numpy.interp's arithmetic
-            (lm[j] - lm[j - 1]) / (lp[j] - lp[j - 1]) * (x - lp[j - 1]) + lm[j - 1]
-        };
-        let mut m = mu[..below].to_vec();
-        m.push(at.exp());
-        m
-    });
-    (q, m)
+    (q, below)
+}
+
+/// μ at p_m of a table, interpolated linearly in log–log (the end value beyond the ends), in
+/// numpy.interp's arithmetic.
+fn mu_at_p_m(p: &[f64], mu: &[f64], p_m: f64) -> f64 {
+    let (lp, lm): (Vec<f64>, Vec<f64>) = p.iter().zip(mu).map(|(p, m)| (p.ln(), m.ln())).unzip();
+    let x = p_m.ln();
+    let j = lp.partition_point(|&l| l <= x);
+    let at = if j == 0 {
+        lm[0]
+    } else if j == lp.len() {
+        lm[lp.len() - 1]
+    } else {
+        (lm[j] - lm[j - 1]) / (lp[j] - lp[j - 1]) * (x - lp[j - 1]) + lm[j - 1]
+    };
+    at.exp()
 }
 
 /// The pressure nodes at which a callable law is sampled: `given` (checked, ended at p_m), or
@@ -122,7 +121,7 @@ pub fn law_grid(p_m: f64, given: Option<&[f64]>) -> Result<Vec<f64>> {
         None => default_grid(p_m),
         Some(p) => {
             check_pressures("pressure_grid", p, p_m)?;
-            end_at_p_m(p, None, p_m).0
+            end_at_p_m(p, p_m).0
         }
     };
     let p_fit = p_m * 10f64.powf(-TIRE_STATIC_FIT_DECADES);
@@ -143,8 +142,12 @@ pub fn law_table(p_m: f64, p: &[f64], mu: &[f64]) -> Result<(Vec<f64>, Vec<f64>)
         return Err(Error::data("mu", format!("{} values for {} pressures", mu.len(), p.len())));
     }
     check_values(mu, &[mu.len()], "table")?;
-    let (q, m) = end_at_p_m(p, Some(mu), p_m);
-    Ok((q, m.expect("μ given")))
+    let (q, kept) = end_at_p_m(p, p_m);
+    let mut m = mu[..kept].to_vec();
+    if q.len() > kept {
+        m.push(mu_at_p_m(p, mu, p_m));
+    }
+    Ok((q, m))
 }
 
 /// Checks the friction coefficients a law returned (`shape` row-major, `place` names the

@@ -1,6 +1,8 @@
 //! Unit tests of `crate::io::dma` (the behaviour of `load_dma` is tested from Python,
 //! `tests/test_dma_io.py`; these pin the pieces).
 
+use std::sync::LazyLock;
+
 use super::*;
 
 fn rows(text: &str) -> (Vec<Vec<String>>, bool) {
@@ -85,4 +87,11 @@ fn a_shiftlist_states_its_reference_as_the_isotherm_of_zero_shift() {
 fn a_shift_table_converts_kelvin() {
     let t = shift_table(b"T,log_aT\nK,-\n313.15,-1\n293.15,0\n", None).unwrap();
     assert!((t[0].0 - 20.0).abs() < 1e-12 && t[0].1 == 0.0 && t[1].1 == -1.0);
+}
+
+#[test]
+fn every_pattern_compiles() {
+    LazyLock::force(&DECIMAL_COMMA);
+    LazyLock::force(&REF_TEMPERATURE);
+    LazyLock::force(&WLF_CONSTANT);
 }

@@ -1,6 +1,8 @@
 //! Unit tests of `crate::io::text` (the behaviour of `load_scan` on text is tested from
 //! Python, `tests/test_io.py`; these pin the pieces).
 
+use std::sync::LazyLock;
+
 use super::*;
 
 fn opts() -> TextOptions {
@@ -122,4 +124,18 @@ fn a_long_uniform_column_fits_its_step_to_the_last_bits() {
     let lines: Vec<usize> = (1..=n).collect();
     let fit = uniform_x(&x, &q, &lines, "mm", 1e-3).unwrap();
     assert!((fit.dx / 3.75e-5 - 1.0).abs() < 1e-13, "{}", fit.dx);
+}
+
+#[test]
+fn every_pattern_compiles() {
+    LazyLock::force(&DATA_MARKER);
+    LazyLock::force(&ROLE_INDEX);
+    LazyLock::force(&ROLE_X);
+    LazyLock::force(&ROLE_Z);
+    LazyLock::force(&SPACING_KEY);
+    LazyLock::force(&NUMBER_WITH_UNIT);
+    LazyLock::force(&HAS_LETTER);
+    LazyLock::force(&WIDE_GAP);
+    LazyLock::force(&KEY_VALUE);
+    LazyLock::force(&ROLE_PUNCTUATION);
 }

@@ -1,6 +1,8 @@
 //! Unit tests of `crate::io::tokens`: Python's rules, checked against what CPython gives for
 //! the same input (the expected values are CPython 3.11's).
 
+use std::sync::LazyLock;
+
 use super::*;
 
 #[test]
@@ -104,4 +106,10 @@ fn repr_escapes_what_python_does_not_print() {
     assert_eq!(repr("a\u{2060}\u{e000}"), "'a\\u2060\\ue000'");
     assert_eq!(repr("\u{10ffff}"), "'\\U0010ffff'");
     assert_eq!(repr("x²½µ"), "'x²½µ'");
+}
+
+#[test]
+fn every_pattern_compiles() {
+    LazyLock::force(&DECIMAL_DIGIT);
+    LazyLock::force(&NOT_PRINTABLE);
 }
