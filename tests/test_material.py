@@ -238,6 +238,9 @@ def test_table_never_overshoots_and_is_monotone_between_monotone_nodes(data: Any
     t = np.linspace(0.0, 1.0, 41)
     lw = np.log10(w)
     x = 10.0 ** (lw[:-1, None] + t * np.diff(lw)[:, None])  # 41 points per interval
+    # the interval ends are the nodes themselves: 10**log10(w) can round one ulp past the
+    # last node, which the table refuses as outside its range
+    x[:, 0], x[:, -1] = w[:-1], w[1:]
     s, loss = c.storage(x, 25.0), c.loss(x, 25.0)
     assert np.all(np.diff(s, axis=1) >= -1e-12 * s[:, 1:])  # G′ nodes are non-decreasing
     for v, y in ((s, gp), (loss, gpp)):  # within every interval: between its end values
